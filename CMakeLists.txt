@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+project(granlab VERSION 0.1.0 LANGUAGES CXX)
+
+# granlab — a DEM virtual soil laboratory (Jiang, Shen & Wang 2015 contact model).
+# Each folder of src/ is one module (a static library); the dependency graph below is the
+# architecture (see ARCHITECTURE.md): contact/ depends on core/ only.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRANLAB_WERROR "Treat warnings as errors" ON)
+option(GRANLAB_TESTS "Build the test suite" ON)
+option(GRANLAB_BENCHMARKS "Build the micro-benchmarks (Google Benchmark)" OFF)
+option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_library(granlab_warnings INTERFACE)
+target_compile_options(granlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${GRANLAB_WERROR}>:-Werror>)
+if(GRANLAB_NATIVE)
+  target_compile_options(granlab_warnings INTERFACE -march=native)
+endif()
+# No floating-point contraction: results must not depend on the compiler's FMA choices.
+target_compile_options(granlab_warnings INTERFACE -ffp-contract=off)
+
+# granlab_module(NAME DEPS ...): a static library from src/NAME/*.cpp (header-only if none).
+function(granlab_module NAME)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${NAME}/*.cpp)
+  if(SRCS)
+    add_library(granlab_${NAME} STATIC ${SRCS})
+    target_include_directories(granlab_${NAME} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(granlab_${NAME} PUBLIC ${M_DEPS} PRIVATE granlab_warnings)
+  else()
+    add_library(granlab_${NAME} INTERFACE)
+    target_include_directories(granlab_${NAME} INTERFACE ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(granlab_${NAME} INTERFACE ${M_DEPS})
+  endif()
+endfunction()
+
+# The architecture: module -> what it may use.
+granlab_module(core)
+granlab_module(contact DEPS granlab_core)
+granlab_module(theory DEPS granlab_core)
+granlab_module(io DEPS granlab_core fmt::fmt PkgConfig::TOMLPP)
+granlab_module(neighbour DEPS granlab_core OpenMP::OpenMP_CXX)
+granlab_module(walls DEPS granlab_core granlab_contact)
+granlab_module(integration DEPS granlab_core OpenMP::OpenMP_CXX)
+granlab_module(measurements DEPS granlab_core granlab_contact)
+granlab_module(engine DEPS granlab_core granlab_contact granlab_neighbour granlab_walls
+               granlab_integration granlab_measurements OpenMP::OpenMP_CXX)
+granlab_module(procedures DEPS granlab_engine granlab_io)
+granlab_module(cli DEPS granlab_procedures granlab_theory granlab_io CLI11::CLI11 fmt::fmt)
+
+add_executable(granlab src/main.cpp)
+target_link_libraries(granlab PRIVATE granlab_cli granlab_warnings)
+# The figure scripts are found next to the binary's source tree.
+target_compile_definitions(granlab_cli PRIVATE GRANLAB_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
+
+if(GRANLAB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRANLAB_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

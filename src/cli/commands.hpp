@@ -1,0 +1,11 @@
+#pragma once
+// Registration of the subcommands. Each add_*_command adds one subcommand whose callback does
+// the work and sets `status` to the process exit code; errors are thrown as granlab::Error.
+
+#include <CLI/CLI.hpp>
+
+namespace granlab::cli {
+
+void add_contact_command(CLI::App& app, int& status);  // cmd_contact.cpp
+
+}  // namespace granlab::cli
