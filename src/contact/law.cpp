@@ -17,7 +17,7 @@ NormalForce normal_force(const ContactParams& p, double u_n, double du_n, double
     // normal force is never tensile, so the dashpot force is clipped at −K_n u_n.
     const double dashpot = std::max(p.c_n * du_n / dt, -f.elastic);
     f.total = f.elastic + dashpot;
-    *viscous += dashpot * du_n;  // its work on the relative motion (≥ 0 unless clipped)
+    if (viscous) *viscous += dashpot * du_n;  // its work on the relative motion (≥ 0 unless clipped)
   }
   return f;
 }
@@ -28,7 +28,7 @@ bool capped_vector_spring(Vec3& F, const Vec3& increment, double K, double cap, 
   if (trial2 <= cap * cap) return false;
   const double trial = std::sqrt(trial2);
   F *= cap / trial;  // scaled back onto the cap: the excess is plastic
-  *plastic += cap * (trial - cap) / K;  // spec §6: D_p += F_cap (|F_trial| − F_cap)/K
+  if (plastic) *plastic += cap * (trial - cap) / K;  // spec §6: D_p += F_cap (|F_trial| − F_cap)/K
   return true;
 }
 
@@ -37,7 +37,7 @@ bool capped_scalar_spring(double& M, double increment, double K, double cap, dou
   const double trial = std::abs(M);
   if (trial <= cap) return false;
   M = std::copysign(cap, M);
-  *plastic += cap * (trial - cap) / K;
+  if (plastic) *plastic += cap * (trial - cap) / K;
   return true;
 }
 
@@ -71,27 +71,30 @@ void carry_history(ContactState& s, const Vec3& n, double dspin) {
   s.n = n;
 }
 
-ContactResult evaluate(const ContactParams& p, ContactState& s, const ContactMotion& m) {
+ContactResult evaluate(const ContactParams& p, ContactState& s, const ContactMotion& m,
+                       bool track_energy) {
   ContactResult r;
-  Dissipation& d = r.dissipated;
+  // With energy tracking off nothing is accumulated; the forces must come out identical.
+  Dissipation* d = track_energy ? &r.dissipated : nullptr;
+  double* const viscous = d ? &d->viscous : nullptr;
   const Vec3& n = m.n;
   const double inv_dt = m.dt > 0.0 ? 1.0 / m.dt : 0.0;
 
   carry_history(s, n, m.dspin);  // spec §5
 
   // Normal (Table 1, row 1).
-  const NormalForce fn = normal_force(p, m.u_n, m.du_n, m.dt, &d.viscous);
+  const NormalForce fn = normal_force(p, m.u_n, m.du_n, m.dt, viscous);
   r.F_n_elastic = fn.elastic;
   r.F_n = fn.total;
 
   // Tangential (Table 1, row 2): F_s ← F_s − K_s Δu_s, |F_s| ≤ μ F_n.
   if (p.K_s > 0.0) {
-    r.sliding = capped_vector_spring(s.F_s, m.du_s, p.K_s, p.mu * fn.elastic, &d.plastic_s);
+    r.sliding = capped_vector_spring(s.F_s, m.du_s, p.K_s, p.mu * fn.elastic, d ? &d->plastic_s : nullptr);
     r.F_s = s.F_s;
     if (!r.sliding && p.c_s > 0.0) {  // dashpot only while elastic
-      const Vec3 viscous = -p.c_s * inv_dt * m.du_s;
-      r.F_s += viscous;
-      d.viscous -= dot(viscous, m.du_s);
+      const Vec3 dashpot = -p.c_s * inv_dt * m.du_s;
+      r.F_s += dashpot;
+      if (d) d->viscous -= dot(dashpot, m.du_s);
     }
   }
 
@@ -102,24 +105,24 @@ ContactResult evaluate(const ContactParams& p, ContactState& s, const ContactMot
   // Rolling (Table 1, row 3): M_r ← M_r − K_r Δθ_r, |M_r| ≤ ζ_c F_n R / 4.
   if (p.K_r > 0.0) {
     r.rolling = capped_vector_spring(s.M_r, dtheta_r, p.K_r, p.roll_cap_per_Fn * fn.elastic,
-                                     &d.plastic_r);
+                                     d ? &d->plastic_r : nullptr);
     r.M_r = s.M_r;
     if (!r.rolling && p.c_r > 0.0) {
-      const Vec3 viscous = -p.c_r * inv_dt * dtheta_r;
-      r.M_r += viscous;
-      d.viscous -= dot(viscous, dtheta_r);
+      const Vec3 dashpot = -p.c_r * inv_dt * dtheta_r;
+      r.M_r += dashpot;
+      if (d) d->viscous -= dot(dashpot, dtheta_r);
     }
   }
 
   // Twisting (Table 1, row 4): M_t ← M_t − K_t Δθ_t, |M_t| ≤ 0.65 μ F_n R.
   if (p.K_t > 0.0) {
     r.twisting = capped_scalar_spring(s.M_t, dtheta_t, p.K_t, p.twist_cap_per_Fn * fn.elastic,
-                                      &d.plastic_t);
+                                      d ? &d->plastic_t : nullptr);
     r.M_t = s.M_t;
     if (!r.twisting && p.c_t > 0.0) {
-      const double viscous = -p.c_t * inv_dt * dtheta_t;
-      r.M_t += viscous;
-      d.viscous -= viscous * dtheta_t;
+      const double dashpot = -p.c_t * inv_dt * dtheta_t;
+      r.M_t += dashpot;
+      if (d) d->viscous -= dashpot * dtheta_t;
     }
   }
 

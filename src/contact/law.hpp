@@ -38,7 +38,8 @@ struct ContactResult {
 // --- the four directions (each testable alone) ---------------------------------------------
 
 // Normal (Table 1 row 1): elastic K_n u_n and dashpot c_n u̇ (u̇ = overlap growth rate),
-// total never tensile. Returns {elastic, total}; adds the dashpot's work to *viscous [J].
+// total never tensile. Returns {elastic, total}; adds the dashpot's work to *viscous [J]
+// (pointer may be null: no energy tracking).
 struct NormalForce {
   double elastic = 0.0;  // [N]
   double total = 0.0;    // [N]
@@ -47,7 +48,8 @@ NormalForce normal_force(const ContactParams& p, double u_n, double du_n, double
                          double* viscous);
 
 // An incremental spring with a cap on the norm of its (vector) value: F ← F − K Δu; if
-// |F| > cap, F is scaled back onto the cap and cap (|F_trial| − cap)/K is dissipated.
+// |F| > cap, F is scaled back onto the cap and cap (|F_trial| − cap)/K is added to *plastic
+// (may be null).
 // Used for the tangential force and the rolling moment. Returns true when at the limit.
 bool capped_vector_spring(Vec3& F, const Vec3& increment, double K, double cap, double* plastic);
 // The same for a signed scalar (the twisting moment).
@@ -61,8 +63,10 @@ bool capped_scalar_spring(double& M, double increment, double K, double cap, dou
 void carry_history(ContactState& s, const Vec3& n, double dspin);
 
 // One step of one contact. Updates the history in `s` and returns forces, moments and the
-// step's dissipation. A contact that is not touching must be discarded by the caller.
-ContactResult evaluate(const ContactParams& p, ContactState& s, const ContactMotion& m);
+// step's dissipation (left zero when track_energy is false: the forces and the history are
+// the same either way). A contact that is not touching must be discarded by the caller.
+ContactResult evaluate(const ContactParams& p, ContactState& s, const ContactMotion& m,
+                       bool track_energy = true);
 
 // --- energy -----------------------------------------------------------------------------------
 
