@@ -1,0 +1,29 @@
+#pragma once
+// Contact statistics of spec virtual-lab.md §4: fractions of contacts at the sliding, rolling
+// and twisting limits, and the unbalanced-force ratio used as the equilibrium criterion.
+
+#include <cstddef>
+#include <span>
+
+#include "core/vec3.hpp"
+#include "measurements/contact_view.hpp"
+
+namespace granlab::measurements {
+
+struct LimitFractions {
+  std::size_t contacts = 0;
+  double sliding = 0.0;   // share of contacts with sliding_ratio > 0.99 (0 if no contact)
+  double rolling = 0.0;   // share with rolling_ratio > 0.99
+  double twisting = 0.0;  // share with twisting_ratio > 0.99
+};
+LimitFractions limit_fractions(std::span<const ContactView> contacts);
+
+// Unbalanced-force ratio = (mean over particles of |F_unbalanced|) / (mean over contacts of
+// |F_contact|), F_unbalanced being the resultant of all forces on a particle. 0 when both
+// means are 0 (nothing moves, nothing touches); +∞ when only the contact mean is 0.
+double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
+                              std::span<const ContactView> contacts);
+double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
+                              std::span<const Vec3> contact_forces_N);
+
+}  // namespace granlab::measurements
