@@ -1,0 +1,47 @@
+#pragma once
+// The simulation box: an axis-aligned cuboid [lo, hi) [m], each axis either periodic (minimum
+// image, positions wrapped into [lo, hi)) or bounded by walls (lo/hi then follow the walls).
+
+#include <array>
+
+#include "core/vec3.hpp"
+
+namespace granlab {
+
+struct Box {
+  Vec3 lo;                                      // lower corner [m]
+  Vec3 hi;                                      // upper corner [m]
+  std::array<bool, 3> periodic{false, false, false};  // per axis x, y, z
+
+  double length(int axis) const { return hi[axis] - lo[axis]; }  // [m]
+  double volume() const { return length(0) * length(1) * length(2); }  // [m^3]
+
+  // Minimum image of a separation d whose periodic components lie in (−L, L) (both points
+  // wrapped into the box): the result has |d_a| ≤ L_a / 2 on every periodic axis a.
+  Vec3 minimum_image(Vec3 d) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double L = length(a);
+      if (d[a] > 0.5 * L) {
+        d[a] -= L;
+      } else if (d[a] < -0.5 * L) {
+        d[a] += L;
+      }
+    }
+    return d;
+  }
+
+  // Wrap a coordinate that moved by less than one period back into [lo, hi) on a periodic axis.
+  double wrap(int axis, double x) const {
+    if (!periodic[axis]) return x;
+    const double L = length(axis);
+    if (x >= hi[axis]) {
+      x -= L;
+    } else if (x < lo[axis]) {
+      x += L;
+    }
+    return x;
+  }
+};
+
+}  // namespace granlab

@@ -1,0 +1,130 @@
+#include "engine/contact_table.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace granlab::engine {
+
+namespace {
+
+// Give candidate slots whose key matches a record that record's history. keys[k] is the key
+// of candidate k; history is sorted. Walks both in key order (merge, no hashing).
+template <class Table>
+void adopt_history(Table& t, const std::vector<std::pair<std::uint64_t, std::uint64_t>>& keys,
+                   std::span<const ContactRecord> history) {
+  std::vector<std::uint32_t> by_key(keys.size());
+  std::iota(by_key.begin(), by_key.end(), 0u);
+  std::sort(by_key.begin(), by_key.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return keys[x] < keys[y]; });
+  std::size_t h = 0;
+  for (std::uint32_t k : by_key) {
+    const auto key = keys[k];
+    while (h < history.size() && std::pair{history[h].a, history[h].b} < key) ++h;
+    if (h < history.size() && history[h].a == key.first && history[h].b == key.second) {
+      t.active[k] = 1;
+      t.flags[k] = history[h].flags;
+      t.params[k] = history[h].params;
+      t.state[k] = history[h].state;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<ContactRecord> PairTable::records(std::span<const ParticleId> ids) const {
+  std::vector<ContactRecord> out;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (!active[k]) continue;
+    out.push_back({ids[i[k]], ids[j[k]], flags[k], params[k], state[k]});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const ParticleId> ids,
+                        std::span<const ContactRecord> history) {
+  const std::size_t n = pairs.size();
+  i.resize(n);
+  j.resize(n);
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t a = pairs[k].a, b = pairs[k].b;
+    if (ids[a] > ids[b]) std::swap(a, b);  // i is the lower id: physics independent of order
+    i[k] = a;
+    j[k] = b;
+    keys[k] = {ids[a], ids[b]};
+  }
+  active.assign(n, 0);
+  flags.assign(n, 0);
+  params.assign(n, {});
+  state.assign(n, {});
+  force_i.assign(n, {});
+  torque_i.assign(n, {});
+  torque_j.assign(n, {});
+  dissipation.assign(n, {});
+  adopt_history(*this, keys, history);
+
+  // Incidence lists, each particle's pairs in increasing partner id (a fixed summation order).
+  const std::size_t np = ids.size();
+  inc_start.assign(np + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    ++inc_start[i[k] + 1];
+    ++inc_start[j[k] + 1];
+  }
+  for (std::size_t p = 0; p < np; ++p) inc_start[p + 1] += inc_start[p];
+  inc.resize(2 * n);
+  std::vector<std::uint32_t> fill(inc_start.begin(), inc_start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto kk = static_cast<std::uint32_t>(k);
+    inc[fill[i[k]]++] = kk << 1;
+    inc[fill[j[k]]++] = (kk << 1) | 1u;
+  }
+  for (std::size_t p = 0; p < np; ++p) {
+    auto partner = [&](std::uint32_t e) { return (e & 1u) ? ids[i[e >> 1]] : ids[j[e >> 1]]; };
+    std::sort(inc.begin() + inc_start[p], inc.begin() + inc_start[p + 1],
+              [&](std::uint32_t x, std::uint32_t y) { return partner(x) < partner(y); });
+  }
+}
+
+std::vector<ContactRecord> WallContactTable::records(std::span<const ParticleId> ids) const {
+  std::vector<ContactRecord> out;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (!active[k]) continue;
+    out.push_back({ids[p[k]], wall[k], flags[k], params[k], state[k]});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates,
+                               std::span<const ParticleId> ids,
+                               std::span<const ContactRecord> history) {
+  std::sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
+    return ids[x.first] != ids[y.first] ? ids[x.first] < ids[y.first] : x.second < y.second;
+  });
+  const std::size_t n = candidates.size();
+  p.resize(n);
+  wall.resize(n);
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    p[k] = candidates[k].first;
+    wall[k] = candidates[k].second;
+    keys[k] = {ids[p[k]], wall[k]};
+  }
+  active.assign(n, 0);
+  flags.assign(n, 0);
+  params.assign(n, {});
+  state.assign(n, {});
+  force.assign(n, {});
+  torque.assign(n, {});
+  dissipation.assign(n, {});
+  adopt_history(*this, keys, history);
+  first.assign(ids.size(), 0);
+  count.assign(ids.size(), 0);
+  for (std::size_t k = n; k-- > 0;) {  // entries of one particle are contiguous
+    first[p[k]] = static_cast<std::uint32_t>(k);
+    ++count[p[k]];
+  }
+}
+
+}  // namespace granlab::engine

@@ -1,0 +1,84 @@
+#pragma once
+// The persistent contact tables. Storage is aligned with the candidate lists of the last
+// neighbour build (so the force loop runs over plain arrays, no hashing), but a contact is
+// identified by the stable ids of its bodies: at every rebuild (and particle re-sort) the
+// history of each active contact is carried over to the new candidate with the same ids.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "contact/law.hpp"
+#include "contact/params.hpp"
+#include "contact/state.hpp"
+#include "core/vec3.hpp"
+#include "engine/particles.hpp"
+#include "neighbour/pair_search.hpp"
+
+namespace granlab::engine {
+
+// Flags of the last evaluation (bit set).
+enum ContactFlag : std::uint8_t { kSliding = 1, kRolling = 2, kTwisting = 4 };
+
+// One active contact, by ids: what survives rebuilds and goes into checkpoints.
+// For a sphere–sphere contact a < b are particle ids; for a wall contact a is the particle id
+// and b the wall index (0..5).
+struct ContactRecord {
+  ParticleId a = 0;
+  std::uint64_t b = 0;
+  std::uint8_t flags = 0;
+  contact::ContactParams params;
+  contact::ContactState state;
+  friend bool operator<(const ContactRecord& l, const ContactRecord& r) {
+    return l.a != r.a ? l.a < r.a : l.b < r.b;
+  }
+};
+
+// Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
+// the normal points from j to i (contact-model.md §4).
+class PairTable {
+ public:
+  std::size_t size() const { return i.size(); }
+
+  // The active contacts as records sorted by (id_a, id_b).
+  std::vector<ContactRecord> records(std::span<const ParticleId> ids) const;
+  // Replace the candidates by `pairs` (indices into the current particle order) and give each
+  // candidate whose ids match a record that record's history (records must be sorted).
+  void rebuild(std::span<const neighbour::Pair> pairs, std::span<const ParticleId> ids,
+               std::span<const ContactRecord> history);
+
+  std::vector<std::uint32_t> i, j;             // particle indices
+  std::vector<std::uint8_t> active;            // touching at the last evaluation
+  std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
+  std::vector<contact::ContactParams> params;  // valid while active
+  std::vector<contact::ContactState> state;    // valid while active
+  std::vector<Vec3> force_i;                   // total force on i [N]
+  std::vector<Vec3> torque_i, torque_j;        // moments about the centres [N m]
+  std::vector<contact::Dissipation> dissipation;  // last step's (ledger on) [J]
+  // Per particle p, its pairs sorted by partner id: entries inc[inc_start[p] .. inc_start[p+1])
+  // are (k << 1) | (p is j of pair k).
+  std::vector<std::uint32_t> inc_start, inc;
+};
+
+// Sphere–wall contacts, sorted by (particle id, wall). The normal is the wall's inward normal.
+class WallContactTable {
+ public:
+  std::size_t size() const { return p.size(); }
+  std::vector<ContactRecord> records(std::span<const ParticleId> ids) const;
+  // Candidates (particle index, wall index) in any order; sorted here by (id, wall).
+  void rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates,
+               std::span<const ParticleId> ids, std::span<const ContactRecord> history);
+
+  std::vector<std::uint32_t> p;                // particle index
+  std::vector<std::uint8_t> wall;              // wall index 0..5
+  std::vector<std::uint8_t> active, flags;
+  std::vector<contact::ContactParams> params;
+  std::vector<contact::ContactState> state;
+  std::vector<Vec3> force, torque;             // on the particle [N], [N m]
+  std::vector<contact::Dissipation> dissipation;
+  // Per particle index, its wall contacts are entries [first[p], first[p] + count[p]).
+  std::vector<std::uint32_t> first;
+  std::vector<std::uint8_t> count;
+};
+
+}  // namespace granlab::engine

@@ -1,0 +1,13 @@
+#include "engine/energy_ledger.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granlab::engine {
+
+double EnergyLedger::balance_error() const {
+  const double scale = std::max({std::abs(supplied()), elastic_start + kinetic_start, 1e-300});
+  return std::abs(residual()) / scale;
+}
+
+}  // namespace granlab::engine

@@ -1,0 +1,128 @@
+// The contact passes: every candidate pair and wall contact evaluated through the contact law
+// (src/contact) into contact-indexed arrays. Each contact is independent (parallel, any
+// schedule); the per-particle sums are taken afterwards in a fixed order (step.cpp).
+
+#include <algorithm>
+
+#include "contact/law.hpp"
+#include "contact/motion.hpp"
+#include "contact/params.hpp"
+#include "engine/simulation.hpp"
+
+namespace granlab::engine {
+
+namespace {
+std::uint8_t flags_of(const contact::ContactResult& r) {
+  return static_cast<std::uint8_t>((r.sliding ? kSliding : 0) | (r.rolling ? kRolling : 0) |
+                                   (r.twisting ? kTwisting : 0));
+}
+}  // namespace
+
+template <bool Ledger>
+void Simulation::evaluate_pairs(double dt_eval) {
+  PairTable& t = pairs_;
+  const std::size_t n = t.size();
+  const contact::ModelParams model = cfg_.model;
+  const double frac = cfg_.max_overlap_fraction;
+  const Vec3* x = P_.x.data();
+  const Vec3* v = P_.v.data();
+  const Vec3* w = P_.w.data();
+  const double* r = P_.radius.data();
+  const Box box = box_;
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = t.i[k], j = t.j[k];
+    const Vec3 d = box.minimum_image(x[i] - x[j]);  // from j to i
+    const auto m = contact::sphere_sphere_motion(d, v[i], w[i], r[i], v[j], w[j], r[j], dt_eval);
+    if (!m) {
+      if (t.active[k]) {  // the contact opened: its history is discarded (spec §3)
+        t.active[k] = 0;
+        t.flags[k] = 0;
+        t.state[k] = {};
+      }
+      continue;
+    }
+    if (!t.active[k]) {  // a new contact: parameters once, history from zero
+      t.params[k] = contact::sphere_sphere_params(model, r[i], r[j]);
+      t.state[k] = {};
+      t.active[k] = 1;
+    }
+    const contact::ContactResult res = contact::evaluate(t.params[k], t.state[k], *m);
+    t.force_i[k] = res.force_i;
+    t.torque_i[k] = res.torque_i;
+    t.torque_j[k] = res.torque_j;
+    t.flags[k] = flags_of(res);
+    if constexpr (Ledger) t.dissipation[k] = res.dissipated;
+    bad |= m->u_n > frac * std::min(r[i], r[j]) ? 1 : 0;
+  }
+  overlap_blown_ = overlap_blown_ || bad != 0;
+}
+
+template <bool Ledger>
+void Simulation::evaluate_walls(double dt_eval) {
+  WallContactTable& t = wall_contacts_;
+  const std::size_t n = t.size();
+  const contact::ModelParams model = cfg_.model;
+  const contact::WallModel wm = cfg_.wall_model;
+  const double frac = cfg_.max_overlap_fraction;
+  std::array<Vec3, walls::kWallCount> point{}, normal{}, velocity{};
+  for (int q = 0; q < walls::kWallCount; ++q) {
+    const auto id = static_cast<walls::WallId>(q);
+    const int a = walls::axis_of(id);
+    normal[q] = walls::inward_normal(id);
+    point[q][a] = walls_[q].position;
+    velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
+  }
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = t.p[k];
+    const int q = t.wall[k];
+    const auto m = contact::sphere_wall_motion(P_.x[i], P_.v[i], P_.w[i], P_.radius[i], point[q],
+                                               normal[q], velocity[q], dt_eval);
+    if (!m) {
+      if (t.active[k]) {
+        t.active[k] = 0;
+        t.flags[k] = 0;
+        t.state[k] = {};
+      }
+      continue;
+    }
+    if (!t.active[k]) {
+      t.params[k] = contact::sphere_wall_params(model, wm, P_.radius[i]);
+      t.state[k] = {};
+      t.active[k] = 1;
+    }
+    const contact::ContactResult res = contact::evaluate(t.params[k], t.state[k], *m);
+    t.force[k] = res.force_i;
+    t.torque[k] = res.torque_i;
+    t.flags[k] = flags_of(res);
+    if constexpr (Ledger) t.dissipation[k] = res.dissipated;
+    bad |= m->u_n > frac * P_.radius[i] ? 1 : 0;
+  }
+  overlap_blown_ = overlap_blown_ || bad != 0;
+}
+
+template void Simulation::evaluate_pairs<true>(double);
+template void Simulation::evaluate_pairs<false>(double);
+template void Simulation::evaluate_walls<true>(double);
+template void Simulation::evaluate_walls<false>(double);
+
+void Simulation::sum_wall_forces() {
+  for (walls::Wall& wall : walls_) {
+    wall.force = {};
+    wall.contact_stiffness = 0.0;
+    wall.contacts = 0;
+  }
+  // In table order, i.e. by (particle id, wall): independent of threads and particle order.
+  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+    if (!wall_contacts_.active[k]) continue;
+    walls::Wall& wall = walls_[wall_contacts_.wall[k]];
+    wall.force += wall_contacts_.force[k];
+    wall.contact_stiffness += wall_contacts_.params[k].K_n;
+    ++wall.contacts;
+  }
+}
+
+}  // namespace granlab::engine

@@ -1,0 +1,45 @@
+// Neighbour rebuild: optional Morton re-sort of the particles, Verlet pair search with the
+// skin, wall-contact candidates, and transfer of every active contact's history by ids.
+
+#include <algorithm>
+
+#include "engine/simulation.hpp"
+#include "neighbour/morton.hpp"
+#include "neighbour/pair_search.hpp"
+
+namespace granlab::engine {
+
+void Simulation::rebuild_neighbours(bool allow_sort) {
+  const std::vector<ContactRecord> pair_history = pairs_.records(P_.id);
+  const std::vector<ContactRecord> wall_history = wall_contacts_.records(P_.id);
+  if (allow_sort && cfg_.sort_every > 0 && builds_ % cfg_.sort_every == 0 && P_.size() > 1) {
+    const double r_max = *std::max_element(P_.radius.begin(), P_.radius.end());
+    const auto order = neighbour::morton_order(P_.x, P_.id, box_, 2.0 * r_max + skin_);
+    P_.permute(order);
+  }
+  rebuild_tables(pair_history, wall_history);
+  ++builds_;
+}
+
+void Simulation::rebuild_tables(const std::vector<ContactRecord>& pair_history,
+                                const std::vector<ContactRecord>& wall_history) {
+  const auto pairs = neighbour::find_pairs(P_.x, P_.radius, box_, skin_);
+  pairs_.rebuild(pairs, P_.id, pair_history);
+
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    for (int q = 0; q < walls::kWallCount; ++q) {
+      if (!walls_[q].enabled) continue;
+      const auto id = static_cast<walls::WallId>(q);
+      const int a = walls::axis_of(id);
+      const double gap = (P_.x[i][a] - walls_[q].position) * walls::inward_normal(id)[a];
+      if (gap - P_.radius[i] < skin_)
+        candidates.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint8_t>(q));
+    }
+  }
+  wall_contacts_.rebuild(std::move(candidates), P_.id, wall_history);
+  tracker_.reset(P_.x);
+  for (int q = 0; q < walls::kWallCount; ++q) wall_pos_at_build_[q] = walls_[q].position;
+}
+
+}  // namespace granlab::engine

@@ -1,0 +1,273 @@
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "contact/law.hpp"
+#include "core/error.hpp"
+#include "walls/servo.hpp"
+
+namespace granlab::engine {
+
+using walls::WallId;
+
+Simulation::Simulation(ParticleSet particles, const Box& box, const SimulationConfig& cfg)
+    : Simulation(RestoreTag{}, std::move(particles), box, cfg) {
+  init_walls();
+  rebuild_neighbours(true);
+  evaluate_contacts(0.0);  // forces of the initial configuration (no increments)
+  gather_forces();
+  apply_damping();
+  check_time_step();
+  reset_ledger();
+}
+
+Simulation::Simulation(RestoreTag, ParticleSet particles, const Box& box,
+                       const SimulationConfig& cfg)
+    : P_(std::move(particles)), box_(box), cfg_(cfg) {
+  warn_ = [](const std::string& m) { std::fprintf(stderr, "granlab: warning: %s\n", m.c_str()); };
+  validate_input();
+  if (cfg_.skin > 0.0) {
+    skin_ = cfg_.skin;
+  } else {
+    double sum = 0.0;
+    for (double r : P_.radius) sum += r;
+    skin_ = P_.size() > 0 ? 0.1 * 2.0 * sum / static_cast<double>(P_.size()) : 0.0;
+  }
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    for (int a = 0; a < 3; ++a) P_.x[i][a] = box_.wrap(a, P_.x[i][a]);
+}
+
+void Simulation::validate_input() const {
+  if (!(cfg_.dt > 0.0)) throw Error("time step dt = " + std::to_string(cfg_.dt) + " s: must be > 0");
+  if (cfg_.local_damping < 0.0 || cfg_.local_damping >= 1.0)
+    throw Error("local damping alpha = " + std::to_string(cfg_.local_damping) +
+                ": must lie in [0, 1)");
+  for (int a = 0; a < 3; ++a) {
+    if (!(box_.hi[a] > box_.lo[a]))
+      throw Error("box axis " + std::to_string(a) + ": hi must exceed lo");
+    if (!box_.periodic[a]) continue;
+    for (std::size_t i = 0; i < P_.size(); ++i) {
+      const double xa = P_.x[i][a];
+      if (!(xa >= box_.lo[a] - box_.length(a) && xa < box_.hi[a] + box_.length(a)))
+        throw Error("particle id " + std::to_string(P_.id[i]) + " lies more than one period "
+                    "outside the periodic box on axis " + std::to_string(a));
+    }
+  }
+}
+
+void Simulation::init_walls() {
+  double r_min = 0.0;
+  if (P_.size() > 0) r_min = *std::min_element(P_.radius.begin(), P_.radius.end());
+  for (int w = 0; w < walls::kWallCount; ++w) {
+    const auto id = static_cast<WallId>(w);
+    const int a = walls::axis_of(id);
+    walls::Wall& wall = walls_[w];
+    wall.enabled = !box_.periodic[a] && cfg_.wall_enabled[w];
+    wall.position = walls::is_upper(id) ? box_.hi[a] : box_.lo[a];
+    wall.start_position = wall.position;
+    wall.servo = cfg_.servo;
+    if (wall.servo.max_speed <= 0.0) wall.servo.max_speed = 0.01 * r_min / cfg_.dt;
+  }
+}
+
+void Simulation::step(std::int64_t n) {
+  for (std::int64_t s = 0; s < n; ++s) step_once();
+}
+
+// --- walls -----------------------------------------------------------------------------------
+
+namespace {
+void require_wall_axis(const Box& box, WallId w) {
+  if (box.periodic[walls::axis_of(w)])
+    throw Error(std::string("wall ") + std::string(walls::wall_name(w)) +
+                " is on a periodic axis: periodic axes have no walls");
+}
+}  // namespace
+
+void Simulation::set_wall_fixed(WallId w) {
+  require_wall_axis(box_, w);
+  walls_[static_cast<int>(w)].mode = walls::WallMode::fixed;
+  walls_[static_cast<int>(w)].velocity = 0.0;
+}
+
+void Simulation::set_wall_velocity(WallId w, double velocity) {
+  require_wall_axis(box_, w);
+  walls_[static_cast<int>(w)].mode = walls::WallMode::velocity;
+  walls_[static_cast<int>(w)].velocity = velocity;
+}
+
+void Simulation::set_wall_servo(WallId w, double target_stress) {
+  set_wall_servo(w, target_stress, walls_[static_cast<int>(w)].servo);
+}
+
+void Simulation::set_wall_servo(WallId w, double target_stress, const walls::ServoSettings& s) {
+  require_wall_axis(box_, w);
+  walls::Wall& wall = walls_[static_cast<int>(w)];
+  wall.mode = walls::WallMode::servo;
+  wall.target_stress = target_stress;
+  if (s.max_speed > 0.0) wall.servo.max_speed = s.max_speed;
+  wall.servo.relaxation = s.relaxation;
+}
+
+double Simulation::wall_area(WallId w) const {
+  const int a = walls::axis_of(w);
+  return box_.length((a + 1) % 3) * box_.length((a + 2) % 3);  // current extents
+}
+
+double Simulation::wall_stress(WallId w) const {
+  return walls::normal_stress(w, walls_[static_cast<int>(w)], wall_area(w));
+}
+
+double Simulation::wall_velocity_for_step(int w) const {
+  const walls::Wall& wall = walls_[w];
+  switch (wall.mode) {
+    case walls::WallMode::fixed:
+      return 0.0;
+    case walls::WallMode::velocity:
+      return wall.velocity;
+    case walls::WallMode::servo: {
+      const auto id = static_cast<WallId>(w);
+      const double out = walls::servo_outward_speed(wall_stress(id), wall.target_stress,
+                                                    wall_area(id), wall.contact_stiffness, cfg_.dt,
+                                                    wall.servo.relaxation, wall.servo.max_speed);
+      return walls::is_upper(id) ? out : -out;  // outward = +axis for the upper wall
+    }
+  }
+  return 0.0;
+}
+
+void Simulation::update_box_from_walls() {
+  for (int a = 0; a < 3; ++a) {
+    if (box_.periodic[a]) continue;
+    box_.lo[a] = walls_[2 * a].position;
+    box_.hi[a] = walls_[2 * a + 1].position;
+  }
+}
+
+// --- model -----------------------------------------------------------------------------------
+
+void Simulation::set_model(const contact::ModelParams& m) {
+  cfg_.model = m;
+  double before = 0.0, after = 0.0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.active[k]) continue;
+    const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
+    const double u_n = P_.radius[i] + P_.radius[j] - norm(box_.minimum_image(P_.x[i] - P_.x[j]));
+    before += contact::elastic_energy(pairs_.params[k], pairs_.state[k], u_n).total();
+    pairs_.params[k] = contact::sphere_sphere_params(m, P_.radius[i], P_.radius[j]);
+    contact::ContactState& s = pairs_.state[k];
+    if (pairs_.params[k].K_s <= 0.0) s.F_s = {};  // a spring that no longer exists holds nothing
+    if (pairs_.params[k].K_r <= 0.0) s.M_r = {};
+    if (pairs_.params[k].K_t <= 0.0) s.M_t = 0.0;
+    after += contact::elastic_energy(pairs_.params[k], s, u_n).total();
+  }
+  set_wall_model(cfg_.wall_model);  // wall params depend on the model too (E, ξ, β, ζ_c)
+  ledger_.model_change += after - before;
+  if (cfg_.ledger) compute_ledger_state();
+  check_time_step();
+}
+
+void Simulation::set_wall_model(const contact::WallModel& wm) {
+  cfg_.wall_model = wm;
+  double before = 0.0, after = 0.0;
+  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+    if (!wall_contacts_.active[k]) continue;
+    const std::uint32_t i = wall_contacts_.p[k];
+    const auto id = static_cast<WallId>(wall_contacts_.wall[k]);
+    const int a = walls::axis_of(id);
+    const double gap = (P_.x[i][a] - walls_[wall_contacts_.wall[k]].position) *
+                       walls::inward_normal(id)[a];  // centre–plane distance [m]
+    const double u_n = P_.radius[i] - gap;
+    before += contact::elastic_energy(wall_contacts_.params[k], wall_contacts_.state[k], u_n).total();
+    wall_contacts_.params[k] = contact::sphere_wall_params(cfg_.model, wm, P_.radius[i]);
+    contact::ContactState& s = wall_contacts_.state[k];
+    if (wall_contacts_.params[k].K_s <= 0.0) s.F_s = {};
+    if (wall_contacts_.params[k].K_r <= 0.0) s.M_r = {};
+    if (wall_contacts_.params[k].K_t <= 0.0) s.M_t = 0.0;
+    after += contact::elastic_energy(wall_contacts_.params[k], s, u_n).total();
+  }
+  ledger_.model_change += after - before;
+  if (cfg_.ledger) compute_ledger_state();
+}
+
+void Simulation::set_ledger(bool on) {
+  cfg_.ledger = on;
+  if (on) reset_ledger();
+}
+
+// --- contacts --------------------------------------------------------------------------------
+
+std::size_t Simulation::contact_count() const {
+  return static_cast<std::size_t>(std::count(pairs_.active.begin(), pairs_.active.end(), 1));
+}
+
+std::size_t Simulation::wall_contact_count() const {
+  return static_cast<std::size_t>(
+      std::count(wall_contacts_.active.begin(), wall_contacts_.active.end(), 1));
+}
+
+namespace {
+double ratio(double value, double cap) { return cap > 0.0 ? value / cap : 0.0; }
+
+void fill_limits(ContactView& c, std::uint8_t flags) {
+  const contact::ContactParams& p = *c.params;
+  const contact::ContactState& s = *c.state;
+  c.F_s = s.F_s;
+  c.M_r = s.M_r;
+  c.M_t = s.M_t;
+  c.sliding = flags & kSliding;
+  c.rolling = flags & kRolling;
+  c.twisting = flags & kTwisting;
+  if (p.K_s > 0.0) c.sliding_ratio = ratio(norm(s.F_s), p.mu * c.F_n_elastic);
+  if (p.K_r > 0.0) c.rolling_ratio = ratio(norm(s.M_r), p.roll_cap_per_Fn * c.F_n_elastic);
+  if (p.K_t > 0.0) c.twisting_ratio = ratio(std::abs(s.M_t), p.twist_cap_per_Fn * c.F_n_elastic);
+}
+}  // namespace
+
+void Simulation::for_each_contact(const std::function<void(const ContactView&)>& visit) const {
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.active[k]) continue;
+    const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
+    ContactView c;
+    c.id_i = P_.id[i];
+    c.id_j = P_.id[j];
+    c.index_i = i;
+    c.index_j = j;
+    const Vec3 d = box_.minimum_image(P_.x[i] - P_.x[j]);
+    const double dist = norm(d);
+    c.normal = d / dist;
+    c.overlap = P_.radius[i] + P_.radius[j] - dist;
+    c.contact_point = P_.x[i] - c.normal * (P_.radius[i] - 0.5 * c.overlap);
+    c.force_i = pairs_.force_i[k];
+    c.params = &pairs_.params[k];
+    c.state = &pairs_.state[k];
+    c.F_n_elastic = c.params->K_n * c.overlap;
+    fill_limits(c, pairs_.flags[k]);
+    visit(c);
+  }
+  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+    if (!wall_contacts_.active[k]) continue;
+    const std::uint32_t i = wall_contacts_.p[k];
+    ContactView c;
+    c.is_wall = true;
+    c.wall = static_cast<WallId>(wall_contacts_.wall[k]);
+    c.id_i = P_.id[i];
+    c.index_i = i;
+    c.normal = walls::inward_normal(c.wall);
+    const int a = walls::axis_of(c.wall);
+    const double gap = (P_.x[i][a] - walls_[wall_contacts_.wall[k]].position) * c.normal[a];
+    c.overlap = P_.radius[i] - gap;
+    c.contact_point = P_.x[i] - c.normal * gap;
+    c.force_i = wall_contacts_.force[k];
+    c.params = &wall_contacts_.params[k];
+    c.state = &wall_contacts_.state[k];
+    c.F_n_elastic = c.params->K_n * c.overlap;
+    fill_limits(c, wall_contacts_.flags[k]);
+    visit(c);
+  }
+}
+
+}  // namespace granlab::engine

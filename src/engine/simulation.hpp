@@ -1,0 +1,144 @@
+#pragma once
+// granlab::engine::Simulation — the DEM engine behind the virtual lab.
+//
+//   ParticleSet ps;  ps.add_particle(x, r, rho);  ...
+//   Box box{lo, hi, {false, false, false}};      // walls on non-periodic axes at lo / hi
+//   SimulationConfig cfg;  cfg.dt = 1e-2;  cfg.model = ...;
+//   Simulation sim(std::move(ps), box, cfg);
+//   sim.set_wall_servo(WallId::z_hi, 50e3);      // or set_wall_velocity / set_wall_fixed
+//   sim.step(1000);
+//   sim.wall_stress(WallId::z_hi);  sim.ledger().balance_error();
+//   sim.for_each_contact([](const ContactView& c) { ... });
+//   sim.save("state.bin");  auto again = Simulation::restore("state.bin");
+//
+// One step (velocity Verlet, step.cpp): integrate-first-half → walls → neighbours → contacts →
+// forces/gather → damping → integrate-second-half → measurements/ledger. Results are
+// bit-identical at any thread count, on repeat, with or without the ledger, with or without
+// particle re-sorting, and across save/restore. See docs/engine.md.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/box.hpp"
+#include "engine/config.hpp"
+#include "engine/contact_table.hpp"
+#include "engine/contact_view.hpp"
+#include "engine/energy_ledger.hpp"
+#include "engine/particles.hpp"
+#include "integration/critical_timestep.hpp"
+#include "neighbour/displacement.hpp"
+#include "walls/wall.hpp"
+
+namespace granlab::engine {
+
+class Simulation {
+ public:
+  // Walls of non-periodic axes start at box.lo / box.hi (enabled per cfg.wall_enabled).
+  // Builds the neighbour lists, evaluates the initial forces (no increments) and checks Δt.
+  // Throws granlab::Error on bad input (Δt ≤ 0, particle outside a periodic box, ...).
+  Simulation(ParticleSet particles, const Box& box, const SimulationConfig& cfg);
+
+  // Advance n steps. Throws granlab::Error naming the step and particle id on a blow-up.
+  void step(std::int64_t n = 1);
+
+  // --- walls ---------------------------------------------------------------------------------
+  void set_wall_fixed(walls::WallId w);
+  void set_wall_velocity(walls::WallId w, double velocity);  // along +axis [m/s]
+  void set_wall_servo(walls::WallId w, double target_stress);  // compressive > 0 [Pa]
+  void set_wall_servo(walls::WallId w, double target_stress, const walls::ServoSettings& s);
+  const walls::Wall& wall(walls::WallId w) const { return walls_[static_cast<int>(w)]; }
+  double wall_area(walls::WallId w) const;    // product of the current extents of the other axes [m²]
+  double wall_stress(walls::WallId w) const;  // normal stress on the wall, compressive > 0 [Pa]
+
+  // --- model ---------------------------------------------------------------------------------
+  // Change the law of all existing and future contacts (e.g. the lab's "alternation": new β
+  // and μ). Params are re-derived, history kept; the jump in stored energy goes into the
+  // ledger as model_change. Re-checks Δt.
+  void set_model(const contact::ModelParams& m);
+  void set_wall_model(const contact::WallModel& w);
+  void set_local_damping(double alpha) { cfg_.local_damping = alpha; }
+  void set_ledger(bool on);  // switching on restarts the ledger (reset_ledger)
+
+  // --- contacts ------------------------------------------------------------------------------
+  // Visit every current contact (sphere–sphere first, then sphere–wall).
+  void for_each_contact(const std::function<void(const ContactView&)>& visit) const;
+  std::size_t contact_count() const;       // sphere–sphere contacts (u_n > 0)
+  std::size_t wall_contact_count() const;  // sphere–wall contacts
+  std::size_t candidate_pairs() const { return pairs_.size(); }
+  std::int64_t neighbour_builds() const { return builds_; }
+
+  // --- state ---------------------------------------------------------------------------------
+  const ParticleSet& particles() const { return P_; }
+  const Box& box() const { return box_; }
+  const SimulationConfig& config() const { return cfg_; }
+  std::int64_t step_count() const { return step_; }
+  double time() const { return static_cast<double>(step_) * cfg_.dt; }  // [s]
+  const EnergyLedger& ledger() const { return ledger_; }
+  void reset_ledger();  // start the ledger afresh from the current state
+  // Critical step estimate from the current contacts (critical_timestep.hpp).
+  integration::CriticalStep critical_time_step() const;
+  // Where warnings go (default: stderr).
+  void set_warning_handler(std::function<void(const std::string&)> h) { warn_ = std::move(h); }
+
+  // --- checkpoint ----------------------------------------------------------------------------
+  // Binary file of the full state (particles, contact histories, walls, ledger, step count,
+  // config). A restored run continues bit-identically to an uninterrupted one.
+  void save(const std::string& path) const;
+  static Simulation restore(const std::string& path);
+
+ private:
+  struct RestoreTag {};
+  Simulation(RestoreTag, ParticleSet particles, const Box& box, const SimulationConfig& cfg);
+  void validate_input() const;
+  void init_walls();
+
+  // The step phases (step.cpp).
+  void step_once();
+  void integrate_first_half();
+  void move_walls();
+  void update_neighbours();
+  void evaluate_contacts(double dt_eval);
+  void gather_forces();
+  void apply_damping();
+  void integrate_second_half();
+  void measure();
+
+  // Helpers.
+  void rebuild_neighbours(bool allow_sort);  // neighbours.cpp
+  void rebuild_tables(const std::vector<ContactRecord>& pair_history,
+                      const std::vector<ContactRecord>& wall_history);
+  template <bool Ledger> void evaluate_pairs(double dt_eval);  // forces.cpp
+  template <bool Ledger> void evaluate_walls(double dt_eval);
+  void sum_wall_forces();
+  void check_blow_up_particles() const;   // checks.cpp
+  void report_overlap_blow_up() const;
+  void check_time_step();
+  void update_box_from_walls();
+  void compute_ledger_state();           // ledger.cpp
+  void accumulate_dissipation();
+  ElasticParts elastic_energy_now() const;
+  double wall_velocity_for_step(int w) const;
+
+  ParticleSet P_;
+  Box box_;
+  SimulationConfig cfg_;
+  std::array<walls::Wall, walls::kWallCount> walls_{};
+  std::array<double, walls::kWallCount> wall_step_du_{};   // wall displacement this step [m]
+  std::array<Vec3, walls::kWallCount> wall_force_old_{};   // wall force before this step [N]
+  PairTable pairs_;
+  WallContactTable wall_contacts_;
+  neighbour::DisplacementTracker tracker_;
+  std::array<double, walls::kWallCount> wall_pos_at_build_{};
+  double skin_ = 0.0;
+  std::int64_t step_ = 0;
+  std::int64_t builds_ = 0;
+  bool overlap_blown_ = false;
+  EnergyLedger ledger_;
+  std::function<void(const std::string&)> warn_;
+  bool warned_dt_ = false;
+};
+
+}  // namespace granlab::engine

@@ -1,0 +1,160 @@
+// One time step of the engine, as named phases (velocity Verlet; see simulation.hpp).
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/simulation.hpp"
+#include "integration/local_damping.hpp"
+#include "integration/velocity_verlet.hpp"
+#include "engine/reduction.hpp"
+
+namespace granlab::engine {
+
+void Simulation::step_once() {
+  ++step_;
+  integrate_first_half();   // v += a Δt/2, x += v Δt (forces of the previous step)
+  move_walls();             // wall velocities (fixed / prescribed / servo), positions, box
+  update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
+  evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
+  gather_forces();          // per-particle sums in fixed id order; wall forces
+  apply_damping();          // local damping F_d, M_d (ledger: D_d, W_g)
+  integrate_second_half();  // v += a Δt/2
+  measure();                // boundary work; ledger energies and dissipation
+}
+
+void Simulation::integrate_first_half() {
+  const double h = 0.5 * cfg_.dt;
+  integration::kick(P_.v, P_.w, P_.force, P_.damping_force, P_.torque, P_.damping_torque,
+                    P_.inv_mass, P_.inv_inertia, h);
+  integration::drift(P_.x, P_.v, cfg_.dt, box_);
+  check_blow_up_particles();
+}
+
+void Simulation::move_walls() {
+  for (int w = 0; w < walls::kWallCount; ++w) {
+    walls::Wall& wall = walls_[w];
+    wall_force_old_[w] = wall.force;
+    wall_step_du_[w] = 0.0;
+    if (box_.periodic[walls::axis_of(static_cast<walls::WallId>(w))]) continue;
+    const double v = wall_velocity_for_step(w);  // from the stress at the end of last step
+    if (wall.mode == walls::WallMode::servo) wall.velocity = v;
+    wall_step_du_[w] = v * cfg_.dt;
+    wall.position += wall_step_du_[w];
+  }
+  update_box_from_walls();
+}
+
+void Simulation::update_neighbours() {
+  const double d_p = tracker_.max_displacement(P_.x, box_);
+  double d_w = 0.0;
+  for (int w = 0; w < walls::kWallCount; ++w)
+    d_w = std::max(d_w, std::abs(walls_[w].position - wall_pos_at_build_[w]));
+  // A pair's gap shrinks by at most 2 d_p, a wall contact's by d_p + d_w: both stay < skin.
+  if (2.0 * d_p > skin_ || d_p + d_w > skin_) {
+    rebuild_neighbours(true);
+    check_time_step();  // with the contacts carried over (cheap: rebuilds are rare)
+  }
+}
+
+void Simulation::evaluate_contacts(double dt_eval) {
+  overlap_blown_ = false;
+  if (cfg_.ledger) {
+    evaluate_pairs<true>(dt_eval);
+    evaluate_walls<true>(dt_eval);
+  } else {
+    evaluate_pairs<false>(dt_eval);
+    evaluate_walls<false>(dt_eval);
+  }
+  if (overlap_blown_) report_overlap_blow_up();
+}
+
+void Simulation::gather_forces() {
+  const std::size_t n = P_.size();
+  const Vec3 g = cfg_.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::size_t p = 0; p < n; ++p) {
+    Vec3 f, m;
+    for (std::uint32_t e = pairs_.inc_start[p]; e < pairs_.inc_start[p + 1]; ++e) {
+      const std::uint32_t entry = pairs_.inc[e];
+      const std::uint32_t k = entry >> 1;
+      if (!pairs_.active[k]) continue;
+      if (entry & 1u) {  // p is j: receives −F_i and torque_j
+        f -= pairs_.force_i[k];
+        m += pairs_.torque_j[k];
+      } else {
+        f += pairs_.force_i[k];
+        m += pairs_.torque_i[k];
+      }
+    }
+    const std::uint32_t w0 = wall_contacts_.first[p];
+    for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
+      if (!wall_contacts_.active[q]) continue;
+      f += wall_contacts_.force[q];
+      m += wall_contacts_.torque[q];
+    }
+    P_.force[p] = f + g * P_.mass[p];
+    P_.torque[p] = m;
+  }
+  sum_wall_forces();
+}
+
+namespace {
+struct DampingWork {
+  double dissipated = 0.0;  // D_d this step [J]
+  double gravity = 0.0;     // W_g this step [J]
+  DampingWork& operator+=(const DampingWork& o) {
+    dissipated += o.dissipated;
+    gravity += o.gravity;
+    return *this;
+  }
+};
+}  // namespace
+
+void Simulation::apply_damping() {
+  const double alpha = cfg_.local_damping;
+  if (!cfg_.ledger) {
+    integration::apply_local_damping(P_.force, P_.v, P_.torque, P_.w, alpha, P_.damping_force,
+                                     P_.damping_torque);
+    return;
+  }
+  // Same damping values, plus D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ with Δx = v Δt,
+  // Δθ = ω Δt (the half-step velocities that moved the particles), and W_g = m g·Δx.
+  const double dt = cfg_.dt;
+  const Vec3 g = cfg_.gravity;
+  const DampingWork sum = block_sum<DampingWork>(P_.size(), [&](std::size_t i) {
+    const Vec3 fd = integration::local_damping(P_.force[i], P_.v[i], alpha);
+    const Vec3 md = integration::local_damping(P_.torque[i], P_.w[i], alpha);
+    DampingWork d;
+    d.dissipated = -0.5 * (dot(P_.damping_force[i] + fd, P_.v[i]) +
+                           dot(P_.damping_torque[i] + md, P_.w[i])) * dt;
+    d.gravity = dot(g * P_.mass[i], P_.v[i]) * dt;
+    P_.damping_force[i] = fd;
+    P_.damping_torque[i] = md;
+    return d;
+  });
+  if (step_ > 0) {  // the setup evaluation moves nothing
+    ledger_.local_damping += sum.dissipated;
+    ledger_.gravity_work += sum.gravity;
+  }
+}
+
+void Simulation::integrate_second_half() {
+  integration::kick(P_.v, P_.w, P_.force, P_.damping_force, P_.torque, P_.damping_torque,
+                    P_.inv_mass, P_.inv_inertia, 0.5 * cfg_.dt);
+}
+
+void Simulation::measure() {
+  for (int w = 0; w < walls::kWallCount; ++w) {
+    // W += ½(F⁰ + F¹)·Δu, Δu along the wall's axis (trapezoidal, like the contact springs).
+    const int a = walls::axis_of(static_cast<walls::WallId>(w));
+    const double dW = 0.5 * (wall_force_old_[w][a] + walls_[w].force[a]) * wall_step_du_[w];
+    walls_[w].work += dW;
+    ledger_.boundary_work += dW;
+  }
+  if (cfg_.ledger) {
+    accumulate_dissipation();
+    compute_ledger_state();
+  }
+}
+
+}  // namespace granlab::engine
