@@ -1,6 +1,7 @@
 #pragma once
 // What the measurements need to know about one particle–particle contact. Plain data: the
-// engine fills it from its own contact table.
+// engine fills it from its own contact table (engine::ContactView: i = index_i, j = index_j,
+// point = contact_point, normal, force = force_i, the three ratios; wall contacts left out).
 
 #include <cstdint>
 
@@ -12,7 +13,7 @@ struct ContactView {
   std::uint32_t i = 0;  // first particle index
   std::uint32_t j = 0;  // second particle index (i != j; each touching pair listed once)
   Vec3 point;           // contact point [m]
-  Vec3 normal;          // unit contact normal, from i towards j
+  Vec3 normal;          // unit contact normal (either sense: the fabric counts n and −n)
   Vec3 force;           // total contact force on i, F_n n + F_s [N] (used for its norm)
   // Mobilisation ratios (value / cap) of contact-model.md Table 1, in [0, 1]:
   double sliding_ratio = 0.0;   // |F_s| / (μ F_n)
