@@ -1,0 +1,154 @@
+// Contact detection against brute force, periodic images, model changes, blow-up and Δt checks.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "assembly.hpp"
+#include "core/error.hpp"
+
+namespace granlab::engine {
+namespace {
+
+using walls::WallId;
+
+std::set<std::pair<ParticleId, ParticleId>> engine_contacts(const Simulation& sim) {
+  std::set<std::pair<ParticleId, ParticleId>> out;
+  sim.for_each_contact([&](const ContactView& c) {
+    if (!c.is_wall) out.insert({c.id_i, c.id_j});
+  });
+  return out;
+}
+
+std::set<std::pair<ParticleId, ParticleId>> brute_contacts(const Simulation& sim) {
+  std::set<std::pair<ParticleId, ParticleId>> out;
+  const ParticleSet& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double reach = p.radius[i] + p.radius[j];
+      if (norm2(sim.box().minimum_image(p.x[i] - p.x[j])) < reach * reach)
+        out.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+    }
+  return out;
+}
+
+TEST(Contacts, DetectionEqualsBruteForceDuringARun) {
+  for (const std::array<bool, 3> per : {std::array<bool, 3>{false, false, false},
+                                        std::array<bool, 3>{true, true, true}}) {
+    testing::Lattice L;
+    L.nx = L.ny = L.nz = 6;
+    L.spacing = 2.0e-4;
+    L.speed = 2e-4;
+    auto [ps, box] = testing::make_lattice(L, per);
+    SimulationConfig cfg = testing::lab_config();
+    cfg.local_damping = 0.0;
+    Simulation sim(std::move(ps), box, cfg);
+    for (int k = 0; k < 6; ++k) {
+      sim.step(60);
+      const auto fast = engine_contacts(sim);
+      EXPECT_GT(fast.size(), 100u);
+      EXPECT_EQ(fast, brute_contacts(sim));
+      EXPECT_EQ(fast.size(), sim.contact_count());
+    }
+    EXPECT_GT(sim.neighbour_builds(), 1);
+  }
+}
+
+TEST(Contacts, PeriodicImageActsLikeTheSamePairInside) {
+  // The same overlapping pair, once straddling the periodic x face, once in the middle.
+  auto run = [](double x_left) {
+    ParticleSet ps;
+    const double L = 2e-3;
+    double xa = x_left, xb = x_left + 1.9e-4;
+    if (xb >= L) xb -= L;
+    ps.add_particle({xa, 1e-3, 1e-3}, 1e-4, 2.655e13, 0, {1e-4, 0, 0}, {0, 0, 1.0});
+    ps.add_particle({xb, 1.01e-3, 1e-3}, 1e-4, 2.655e13, 0, {-1e-4, 0, 0});
+    SimulationConfig cfg = testing::lab_config();
+    cfg.local_damping = 0.0;
+    Simulation sim(std::move(ps), Box{{0, 0, 0}, {L, 2e-3, 2e-3}, {true, true, true}}, cfg);
+    sim.step(50);
+    const auto snap = testing::snapshot(sim);  // by id: the sort may swap them
+    return std::pair{snap.v[0], snap.w[1]};
+  };
+  const auto across = run(2e-3 - 0.9e-4);  // the second sphere is wrapped to x ≈ 1e-4
+  const auto inside = run(0.9e-3);
+  EXPECT_GT(std::abs(across.first.x - 1e-4), 1e-6);  // they did interact
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(across.first[a], inside.first[a], 1e-9 * 1e-4);
+    EXPECT_NEAR(across.second[a], inside.second[a], 1e-9);
+  }
+}
+
+TEST(Contacts, SetModelReDerivesParamsAndKeepsHistory) {
+  testing::Lattice L;
+  L.spacing = 1.98e-4;
+  L.speed = 1e-4;
+  L.spin = 1.0;
+  auto [ps, box] = testing::make_lattice(L);
+  SimulationConfig cfg = testing::lab_config();
+  cfg.model.beta = 0.0;  // preparation: plain linear model
+  cfg.model.mu = 1.0;
+  Simulation sim(std::move(ps), box, cfg);
+  sim.set_wall_velocity(WallId::z_hi, -2e-5);
+  sim.step(100);
+  std::map<std::pair<ParticleId, ParticleId>, Vec3> before;
+  sim.for_each_contact([&](const ContactView& c) {
+    if (!c.is_wall) {
+      EXPECT_EQ(c.params->K_r, 0.0);
+      before[{c.id_i, c.id_j}] = c.F_s;
+    }
+  });
+  ASSERT_GT(before.size(), 50u);
+  contact::ModelParams m = cfg.model;
+  m.beta = 0.3;
+  m.mu = 1.0;  // same μ: no stored force exceeds its cap
+  sim.set_model(m);
+  std::size_t checked = 0;
+  sim.for_each_contact([&](const ContactView& c) {
+    if (c.is_wall) return;
+    const auto ref = contact::sphere_sphere_params(m, c.params->r_bar, c.params->r_bar);
+    EXPECT_DOUBLE_EQ(c.params->R, 0.3 * c.params->r_bar);
+    EXPECT_DOUBLE_EQ(c.params->K_r, 0.25 * c.params->K_n * c.params->R * c.params->R);
+    EXPECT_DOUBLE_EQ(c.params->K_n, ref.K_n);
+    EXPECT_EQ(c.F_s, before.at({c.id_i, c.id_j}));  // history kept
+    ++checked;
+  });
+  EXPECT_EQ(checked, before.size());
+  EXPECT_EQ(sim.ledger().model_change, 0.0);  // β alone changes no stored energy
+  sim.step(100);
+  EXPECT_LT(sim.ledger().balance_error(), 0.02);
+}
+
+TEST(Checks, RefusesAnUnstableTimeStep) {
+  testing::Lattice L;
+  L.spacing = 1.98e-4;  // touching from the start
+  auto [ps, box] = testing::make_lattice(L);
+  SimulationConfig cfg = testing::lab_config();
+  cfg.dt = 0.2;  // far above √(m/k) ≈ 0.03 s
+  try {
+    Simulation sim(std::move(ps), box, cfg);
+    FAIL() << "accepted an unstable step";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unstable"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checks, BlowUpNamesTheStepAndParticle) {
+  testing::Lattice L;
+  auto [ps, box] = testing::make_lattice(L);
+  ps.v[17] = {5.0, 0.0, 0.0};  // 25 mm per step: far beyond half a radius
+  Simulation sim(std::move(ps), box, testing::lab_config());
+  try {
+    sim.step(10);
+    FAIL() << "no blow-up detected";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step 1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("particle id 17"), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace granlab::engine

@@ -1,0 +1,100 @@
+// Bit-identical results: 1 vs 2 threads, repeats, ledger on/off, Morton re-sorting on/off.
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "assembly.hpp"
+#include "contact/model.hpp"
+
+namespace granlab::engine {
+namespace {
+
+using testing::Snapshot;
+using walls::WallId;
+
+struct Outcome {
+  Snapshot snap;
+  std::array<Vec3, walls::kWallCount> wall_force;
+  std::array<double, walls::kWallCount> wall_pos;
+  std::int64_t builds = 0;
+  bool sorted = false;  // the memory order differs from the id order at the end
+  EnergyLedger ledger;
+};
+
+// A busy scenario: 343 spheres with random motion, all mechanisms on, two servo walls, two
+// moving walls, one periodic axis (y), small skin so that the lists are rebuilt often.
+Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 300) {
+  omp_set_num_threads(threads);
+  testing::Lattice L;
+  L.nx = L.ny = L.nz = 7;
+  L.spacing = 2.02e-4;
+  L.speed = 5e-5;
+  L.spin = 0.5;
+  auto [ps, box] = testing::make_lattice(L, {false, true, false});
+  SimulationConfig cfg = testing::lab_config();
+  cfg.model.c_n = contact::normal_damping_from_restitution(0.8, 2e4, 50.0);
+  cfg.wall_model.mu = 0.2;
+  cfg.ledger = ledger;
+  cfg.sort_every = sort_every;
+  cfg.skin = 2e-6;
+  Simulation sim(std::move(ps), box, cfg);
+  sim.set_wall_servo(WallId::x_lo, 5e4);
+  sim.set_wall_servo(WallId::x_hi, 5e4);
+  sim.set_wall_velocity(WallId::z_lo, 2e-5);
+  sim.set_wall_velocity(WallId::z_hi, -2e-5);
+  sim.step(steps);
+  Outcome r;
+  r.snap = testing::snapshot(sim);
+  for (int w = 0; w < walls::kWallCount; ++w) {
+    r.wall_force[w] = sim.wall(static_cast<WallId>(w)).force;
+    r.wall_pos[w] = sim.wall(static_cast<WallId>(w)).position;
+  }
+  r.builds = sim.neighbour_builds();
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) r.sorted |= sim.particles().id[i] != i;
+  r.ledger = sim.ledger();
+  omp_set_num_threads(2);
+  return r;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
+  const Outcome a = scenario(1, true, 20);
+  const Outcome b = scenario(2, true, 20);
+  EXPECT_GT(a.builds, 3);
+  EXPECT_TRUE(testing::identical(a.snap, b.snap));
+  EXPECT_EQ(a.wall_force, b.wall_force);
+  EXPECT_EQ(a.wall_pos, b.wall_pos);
+  EXPECT_EQ(a.ledger.boundary_work, b.ledger.boundary_work);
+  EXPECT_EQ(a.ledger.local_damping, b.ledger.local_damping);
+  EXPECT_EQ(a.ledger.elastic.total(), b.ledger.elastic.total());
+}
+
+TEST(Determinism, RepeatGivesIdenticalBits) {
+  const Outcome a = scenario(2, true, 20);
+  const Outcome b = scenario(2, true, 20);
+  EXPECT_TRUE(testing::identical(a.snap, b.snap));
+  EXPECT_EQ(a.wall_force, b.wall_force);
+}
+
+TEST(Determinism, LedgerOnOrOffGivesTheSameTrajectory) {
+  const Outcome on = scenario(2, true, 20);
+  const Outcome off = scenario(2, false, 20);
+  EXPECT_TRUE(testing::identical(on.snap, off.snap));
+  EXPECT_EQ(on.wall_pos, off.wall_pos);
+  EXPECT_EQ(off.ledger.local_damping, 0.0);  // it really was off
+}
+
+TEST(Determinism, ReSortingParticlesDoesNotChangeResults) {
+  const Outcome sorted = scenario(2, true, 1);    // Morton re-sort at every rebuild
+  const Outcome unsorted = scenario(2, true, 0);  // never
+  EXPECT_TRUE(sorted.sorted);
+  EXPECT_FALSE(unsorted.sorted);
+  EXPECT_TRUE(testing::identical(sorted.snap, unsorted.snap));
+  EXPECT_EQ(sorted.wall_force, unsorted.wall_force);
+  EXPECT_EQ(sorted.wall_pos, unsorted.wall_pos);
+  // The ledger sums run in memory order: equal to rounding.
+  EXPECT_NEAR(sorted.ledger.elastic.total(), unsorted.ledger.elastic.total(),
+              1e-12 * unsorted.ledger.elastic.total());
+}
+
+}  // namespace
+}  // namespace granlab::engine

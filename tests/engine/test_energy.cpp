@@ -1,0 +1,89 @@
+// Energy: conservation without dissipation; the ledger's balance with every mechanism on.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "assembly.hpp"
+#include "contact/model.hpp"
+
+namespace granlab::engine {
+namespace {
+
+using testing::Lattice;
+using walls::WallId;
+
+TEST(Energy, BouncingAssemblyConservesEnergyWithoutDissipation) {
+  // 64 spheres with random velocities in a closed box of fixed frictionless walls; normal
+  // springs only (μ = 0, β = 0), no damping. Total energy E_k + E_e must stay within the
+  // Verlet fluctuation O((ω Δt)²) ≈ 1e-4 at Δt = T_contact / 170 and not drift.
+  Lattice L;
+  L.nx = L.ny = L.nz = 4;
+  L.spacing = 2.05e-4;
+  L.spread = 0.05;
+  L.speed = 1e-4;
+  L.spin = 1.0;
+  auto [ps, box] = testing::make_lattice(L);
+  SimulationConfig cfg;
+  cfg.dt = 1e-3;
+  cfg.model.mu = 0.0;
+  cfg.model.beta = 0.0;
+  cfg.local_damping = 0.0;
+  Simulation sim(std::move(ps), box, cfg);
+  const double E0 = sim.ledger().kinetic() + sim.ledger().elastic.total();
+  double worst = 0.0;
+  std::size_t contacts_seen = 0;
+  for (int s = 0; s < 40; ++s) {
+    sim.step(50);
+    const double E = sim.ledger().kinetic() + sim.ledger().elastic.total();
+    worst = std::max(worst, std::abs(E - E0) / E0);
+    contacts_seen += sim.contact_count() + sim.wall_contact_count();
+  }
+  EXPECT_GT(contacts_seen, 100u);  // it really is colliding
+  EXPECT_LT(worst, 1e-3);
+  RecordProperty("max_relative_energy_drift", std::to_string(worst));
+  EXPECT_LT(sim.ledger().balance_error(), 1e-3);
+}
+
+TEST(Energy, BalanceClosesInACompressionWithAllMechanisms) {
+  // 216 spheres, friction, rolling and twisting (β = 0.3), dashpots, local damping, wall
+  // friction and wall rolling; all six walls move inward. |W − (ΔE_e + D_p + D_d + D_v + ΔE_k)|
+  // must stay below 1 % of W.
+  Lattice L;
+  L.nx = L.ny = L.nz = 6;
+  L.spacing = 2.02e-4;
+  L.spread = 0.05;
+  L.speed = 2e-5;
+  L.spin = 0.2;
+  auto [ps, box] = testing::make_lattice(L);
+  SimulationConfig cfg = testing::lab_config();
+  const double K = 2.0 * L.radius * cfg.model.E;
+  cfg.model.c_n = contact::normal_damping_from_restitution(0.7, K, 0.5 * ps.mass[0]);
+  cfg.model.c_s = cfg.model.c_n / cfg.model.xi;
+  cfg.wall_model.mu = 0.3;
+  cfg.wall_model.rolling = true;
+  cfg.wall_model.twisting = true;
+  Simulation sim(std::move(ps), box, cfg);
+  for (int w = 0; w < walls::kWallCount; ++w)
+    sim.set_wall_velocity(static_cast<WallId>(w), (w % 2 ? -1.0 : 1.0) * 1e-5);
+  sim.step(400);  // 3 % strain per axis
+  const EnergyLedger& e = sim.ledger();
+  EXPECT_GT(e.boundary_work, 0.0);
+  // Every mechanism did something.
+  EXPECT_GT(e.plastic_sliding, 0.0);
+  EXPECT_GT(e.plastic_rolling, 0.0);
+  EXPECT_GT(e.plastic_twisting, 0.0);
+  EXPECT_GT(e.viscous, 0.0);
+  EXPECT_GT(e.local_damping, 0.0);
+  EXPECT_GT(e.elastic.rolling, 0.0);
+  EXPECT_GT(e.elastic.twisting, 0.0);
+  EXPECT_LT(e.balance_error(), 0.01);
+  RecordProperty("balance_error", std::to_string(e.balance_error()));
+  std::printf("W=%.4e dEe=%.4e Dp=%.4e (s %.3e r %.3e t %.3e) Dd=%.4e Dv=%.4e dEk=%.4e err=%.3e\n",
+              e.boundary_work, e.elastic.total() - e.elastic_start, e.plastic(),
+              e.plastic_sliding, e.plastic_rolling, e.plastic_twisting, e.local_damping,
+              e.viscous, e.kinetic() - e.kinetic_start, e.balance_error());
+}
+
+}  // namespace
+}  // namespace granlab::engine

@@ -1,0 +1,83 @@
+// Velocity Verlet on a harmonic oscillator (hand-worked period and energy), periodic wrap,
+// local damping signs/magnitudes, and the critical-step estimate.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "integration/critical_timestep.hpp"
+#include "integration/local_damping.hpp"
+#include "integration/velocity_verlet.hpp"
+
+namespace granlab::integration {
+namespace {
+
+// One particle on a spring of stiffness k [N/m] along x, kick–drift–force–kick.
+struct Oscillator {
+  double m = 2.0, k = 50.0, I = 1.0;
+  std::vector<Vec3> x{{0.1, 0, 0}}, v{{0, 0, 0}}, w{{0, 0, 0}};
+  std::vector<Vec3> f{{-5.0, 0, 0}}, fd{{}}, t{{}}, td{{}};
+  std::vector<double> im{0.5}, ii{1.0};
+  Box box{{-1, -1, -1}, {1, 1, 1}, {false, false, false}};
+  void step(double dt) {
+    kick(v, w, f, fd, t, td, im, ii, 0.5 * dt);
+    drift(x, v, dt, box);
+    f[0] = Vec3{-k * x[0].x, 0, 0};
+    kick(v, w, f, fd, t, td, im, ii, 0.5 * dt);
+  }
+  double energy() const { return 0.5 * m * norm2(v[0]) + 0.5 * k * x[0].x * x[0].x; }
+};
+
+TEST(VelocityVerlet, HarmonicOscillatorPeriodAndEnergy) {
+  Oscillator o;
+  const double omega = std::sqrt(o.k / o.m);  // 5 rad/s
+  const double T = 2.0 * std::numbers::pi / omega;
+  const double dt = T / 200.0;
+  const double e0 = o.energy();  // ½ k x0² = 0.25 J
+  EXPECT_DOUBLE_EQ(e0, 0.25);
+  double emax = 0.0, emin = 1e9;
+  for (int s = 0; s < 2000; ++s) {  // 10 periods
+    o.step(dt);
+    emax = std::max(emax, o.energy());
+    emin = std::min(emin, o.energy());
+  }
+  // Back at the start after 10 periods: the Verlet phase error is (ω dt)²/24 per radian,
+  // i.e. 2π·10·(ωdt)²/24 = 2.6e-3 rad; cos of it differs from 1 by 3.4e-6.
+  EXPECT_NEAR(o.x[0].x, 0.1, 0.1 * 1e-5);
+  // Energy is not drifting, only oscillating by O((ω dt)²) = 1e-3.
+  EXPECT_LT((emax - emin) / e0, 1.1e-3);
+}
+
+TEST(VelocityVerlet, DriftWrapsIntoPeriodicBox) {
+  std::vector<Vec3> x{{0.95, 0.5, -0.05}};
+  const std::vector<Vec3> v{{0.1, 0.0, -0.1}};
+  const Box box{{0, 0, -0.1}, {1, 1, 0.1}, {true, false, true}};
+  drift(x, v, 1.0, box);
+  EXPECT_NEAR(x[0].x, 0.05, 1e-15);
+  EXPECT_NEAR(x[0].z, 0.05, 1e-15);  // −0.15 wrapped by the 0.2 period
+}
+
+TEST(LocalDamping, OpposesVelocityWithAlphaTimesForcePerComponent) {
+  const Vec3 f{3.0, -2.0, 1.0};
+  const Vec3 v{-1.0, -4.0, 0.0};
+  const Vec3 d = local_damping(f, v, 0.7);
+  EXPECT_DOUBLE_EQ(d.x, 0.7 * 3.0);   // v_x < 0: pushes +x
+  EXPECT_DOUBLE_EQ(d.y, 0.7 * 2.0);   // v_y < 0: pushes +y
+  EXPECT_DOUBLE_EQ(d.z, 0.0);         // sign(0) = 0
+  // Its power is never positive.
+  EXPECT_LE(dot(d, v), 0.0);
+}
+
+TEST(CriticalStep, HandWorkedMinimumOverModes) {
+  const std::vector<double> m{4.0, 1.0}, I{1.0, 0.01};
+  const std::vector<double> kt{100.0, 0.0}, kr{1.0, 4.0};
+  const CriticalStep c = critical_time_step(m, I, kt, kr);
+  // sqrt(4/100) = 0.2, sqrt(1/1) = 1, particle 1 has no k_t, sqrt(0.01/4) = 0.05.
+  EXPECT_DOUBLE_EQ(c.dt_crit, 0.05);
+  EXPECT_EQ(c.particle, 1u);
+  EXPECT_TRUE(c.rotational);
+}
+
+}  // namespace
+}  // namespace granlab::integration
