@@ -16,6 +16,7 @@ int run_app(int argc, char** argv) {
   int status = 0;
   add_contact_command(app, status);
   add_theory_command(app, status);
+  add_bench_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,5 +8,6 @@ namespace granlab::cli {
 
 void add_contact_command(CLI::App& app, int& status);  // cmd_contact.cpp
 void add_theory_command(CLI::App& app, int& status);   // cmd_theory.cpp
+void add_bench_command(CLI::App& app, int& status);    // cmd_bench.cpp
 
 }  // namespace granlab::cli

@@ -77,6 +77,16 @@ void Simulation::step(std::int64_t n) {
   for (std::int64_t s = 0; s < n; ++s) step_once();
 }
 
+void Simulation::add_particles(const std::vector<NewParticle>& add) {
+  for (const NewParticle& q : add) {
+    P_.add_particle(q.x, q.radius, q.density, q.layer, q.v, q.w);
+    for (int a = 0; a < 3; ++a) P_.x.back()[a] = box_.wrap(a, P_.x.back()[a]);
+  }
+  validate_input();
+  rebuild_neighbours(true);
+  check_time_step();
+}
+
 // --- walls -----------------------------------------------------------------------------------
 
 namespace {
@@ -110,6 +120,13 @@ void Simulation::set_wall_servo(WallId w, double target_stress, const walls::Ser
   wall.target_stress = target_stress;
   if (s.max_speed > 0.0) wall.servo.max_speed = s.max_speed;
   wall.servo.relaxation = s.relaxation;
+}
+
+void Simulation::set_wall_position(WallId w, double position) {
+  require_wall_axis(box_, w);
+  walls_[static_cast<int>(w)].position = position;
+  update_box_from_walls();
+  rebuild_neighbours(false);  // wall-contact candidates for the new position
 }
 
 double Simulation::wall_area(WallId w) const {

@@ -44,11 +44,27 @@ class Simulation {
   // Advance n steps. Throws granlab::Error naming the step and particle id on a blow-up.
   void step(std::int64_t n = 1);
 
+  // --- particles -----------------------------------------------------------------------------
+  struct NewParticle {
+    Vec3 x;                 // centre [m]
+    double radius = 0.0;    // [m]
+    double density = 0.0;   // [kg/m³]
+    int layer = 0;          // layer tag
+    Vec3 v{}, w{};          // velocity [m/s], angular velocity [rad/s]
+  };
+  // Add particles (ids continue after the existing ones; neighbour lists are rebuilt at once).
+  // Their kinetic energy enters the ledger's current state, not its start: call reset_ledger()
+  // afterwards when the ledger should restart from here.
+  void add_particles(const std::vector<NewParticle>& add);
+
   // --- walls ---------------------------------------------------------------------------------
   void set_wall_fixed(walls::WallId w);
   void set_wall_velocity(walls::WallId w, double velocity);  // along +axis [m/s]
   void set_wall_servo(walls::WallId w, double target_stress);  // compressive > 0 [Pa]
   void set_wall_servo(walls::WallId w, double target_stress, const walls::ServoSettings& s);
+  // Put a wall at a position [m] at once (e.g. lift the top wall before adding a layer). Not
+  // counted as boundary work (a jump has no defined force path): reset the ledger afterwards.
+  void set_wall_position(walls::WallId w, double position);
   const walls::Wall& wall(walls::WallId w) const { return walls_[static_cast<int>(w)]; }
   double wall_area(walls::WallId w) const;    // product of the current extents of the other axes [m²]
   double wall_stress(walls::WallId w) const;  // normal stress on the wall, compressive > 0 [Pa]

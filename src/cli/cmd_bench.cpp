@@ -1,0 +1,108 @@
+// `granlab bench --packing FILE --steps N --threads T` — the shared static-packing benchmark
+// of shared/bench/README.md, run with our own JSW law (parameter mapping: docs/benchmark.md).
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "core/box.hpp"
+#include "engine/simulation.hpp"
+#include "io/packing.hpp"
+
+namespace granlab::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::string packing;
+  std::int64_t steps = 2000;
+  int threads = 1;
+};
+
+// The JSW parameters closest to the benchmark's springs (docs/benchmark.md):
+//  K_n = 2 r̄ E = kn = 2e4 N/m for the mean pair (r̄ = 2R* = 0.115 mm): E = 2e4 / 2.3e-4 Pa;
+//  K_s = K_n/ξ = kn/1.5; μ = 0.5;
+//  K_r = ¼ K_n R², R = β r̄ = 2βR*: K_r = β² K_n R*² = kt R*² ⇔ β² = K_s/K_n = 2/3;
+//  rolling cap ζ_c F_n R/4 = ζ_c β R* F_n / 2 = 0.1 R* F_n ⇔ ζ_c = 0.2/β;
+//  twisting: the Fig. 19 variant K_t = K_r = kt R*² (exact); its cap 0.65 μ F_n R = 0.53 R* F_n
+//  cannot be brought to the spec's 0.1 R* F_n without changing μ (documented difference).
+contact::ModelParams bench_model() {
+  contact::ModelParams m;
+  m.E = 2.0e4 / (2.0 * 1.15e-4);
+  m.xi = 1.5;
+  m.mu = 0.5;
+  m.beta = std::sqrt(2.0 / 3.0);
+  m.zeta_c = 0.2 / m.beta;
+  m.equal_stiffness = true;
+  m.rolling = true;
+  m.twisting = true;
+  return m;
+}
+
+void run_bench(const BenchOptions& o) {
+  omp_set_num_threads(o.threads);
+  const io::Packing pk = io::read_packing(o.packing);
+  constexpr double rho = 2.655e13;  // kg/m³ (2650 scaled by 1e10)
+  engine::ParticleSet ps;
+  for (std::size_t i = 0; i < pk.centre.size(); ++i) ps.add_particle(pk.centre[i], pk.radius[i], rho);
+  const Box box{{0, 0, 0}, pk.box, {true, true, true}};
+  engine::SimulationConfig cfg;
+  cfg.dt = 1.0e-2;
+  cfg.model = bench_model();
+  cfg.local_damping = 0.0;  // no background or numerical damping
+  cfg.skin = 2.3e-5;        // 0.1 mean diameter
+  cfg.ledger = false;
+  cfg.sort_every = 20;      // sorts once, in the setup build
+
+  // Setup (untimed): neighbour build, initial force evaluation.
+  engine::Simulation sim(std::move(ps), box, cfg);
+  const std::size_t contacts_start = sim.contact_count();
+  const std::int64_t builds_start = sim.neighbour_builds();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.step(o.steps);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double loop_s = std::chrono::duration<double>(t1 - t0).count();
+
+  const engine::ParticleSet& p = sim.particles();
+  double vmax2 = 0.0, ke = 0.0, kerot = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    vmax2 = std::max(vmax2, norm2(p.v[i]));
+    ke += 0.5 * p.mass[i] * norm2(p.v[i]);
+    kerot += 0.5 * p.inertia[i] * norm2(p.w[i]);
+  }
+  std::printf(
+      "BENCH code=granlab N=%zu steps=%lld loop_s=%.3f contacts_start=%zu contacts_end=%zu "
+      "vmax_end=%.2e ke_end=%.2e kerot_end=%.2e neigh_builds=%lld\n",
+      p.size(), static_cast<long long>(o.steps), loop_s, contacts_start, sim.contact_count(),
+      std::sqrt(vmax2), ke, kerot, static_cast<long long>(sim.neighbour_builds() - builds_start));
+  const double per_contact = loop_s / static_cast<double>(o.steps) /
+                             static_cast<double>(std::max<std::size_t>(1, contacts_start)) * 1e9;
+  std::fprintf(stderr, "granlab bench: %.3g particle-steps/s, %.1f ns per contact per step, %d thread(s)\n",
+               static_cast<double>(p.size()) * static_cast<double>(o.steps) / loop_s, per_contact,
+               o.threads);
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& status) {
+  auto opts = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Run the shared static-packing DEM benchmark "
+                                              "(shared/bench/README.md) and print its BENCH line");
+  cmd->add_option("--packing", opts->packing, "packing file (Lx Ly Lz, then x y z R per line)")
+      ->required();
+  cmd->add_option("--steps", opts->steps, "number of timed steps")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", opts->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  cmd->callback([opts, &status] {
+    run_bench(*opts);
+    status = 0;
+  });
+}
+
+}  // namespace granlab::cli
