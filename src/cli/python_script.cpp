@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
+#include <sys/wait.h>
 
 #include "core/error.hpp"
 
@@ -33,10 +34,12 @@ void run_python_script(const std::string& script, const std::vector<std::string>
   std::string cmd = quote(interpreter) + " " + quote(path);
   for (const auto& a : args) cmd.append(" ").append(quote(a));  // (GCC 12 -Wrestrict: no "s" + str)
   const int rc = std::system(cmd.c_str());
-  if (rc != 0)
+  if (rc != 0) {
+    const int status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
     throw Error(fmt::format("figure script {} failed (exit status {}); is python3-matplotlib "
                             "installed?",
-                            script, rc));
+                            script, status));
+  }
 }
 
 }  // namespace granlab::cli
