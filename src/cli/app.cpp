@@ -15,6 +15,8 @@ int run_app(int argc, char** argv) {
   app.set_version_flag("--version", "granlab 0.1.0");
   int status = 0;
   add_contact_command(app, status);
+  add_run_command(app, status);
+  add_config_command(app, status);
   add_theory_command(app, status);
   add_bench_command(app, status);
   try {

@@ -1,0 +1,51 @@
+// The vertical stage, the alternation and isotropic compression (virtual-lab.md §2).
+#include <chrono>
+#include <fmt/format.h>
+
+#include "procedures/stages.hpp"
+
+namespace granlab::procedures {
+
+using walls::WallId;
+
+void vertical_stage(LabSession& s) {
+  const LabConfig& c = s.config();
+  const std::int64_t step0 = s.sim().step_count();
+  s.sim().set_wall_servo(WallId::z_hi, c.preparation.vertical_stress);
+  EquilibriumCriteria eq;
+  eq.ratio = c.preparation.equilibrium_ratio;
+  eq.stress_tolerance = c.isotropic.stress_tolerance;
+  eq.max_steps = c.preparation.equilibrium_max_steps;
+  StageReport r = equilibrate(s, "vertical", eq);
+  r.steps = s.sim().step_count() - step0;
+  r.detail = fmt::format("sigma_zz = {:.1f} Pa (target {:.1f}); {}",
+                         s.sim().wall_stress(WallId::z_hi), c.preparation.vertical_stress,
+                         r.detail);
+  s.reports.push_back(r);
+  s.sim().set_wall_fixed(WallId::z_hi);
+  s.emit_row("vertical");
+}
+
+void assign_test_model(LabSession& s) {
+  s.sim().set_model(s.config().model);
+  s.reports.push_back(StageReport{"alternation", 0, 0.0, true,
+                                  fmt::format("beta = {:g}, mu = {:g} assigned to all contacts",
+                                              s.config().model.beta, s.config().model.mu)});
+}
+
+void isotropic_stage(LabSession& s) {
+  const LabConfig& c = s.config();
+  const std::int64_t step0 = s.sim().step_count();
+  for (int w = 0; w < walls::kWallCount; ++w)
+    s.sim().set_wall_servo(static_cast<WallId>(w), c.isotropic.sigma3);
+  EquilibriumCriteria eq;
+  eq.ratio = c.isotropic.equilibrium_ratio;
+  eq.stress_tolerance = c.isotropic.stress_tolerance;
+  eq.max_steps = c.isotropic.max_steps;
+  StageReport r = equilibrate(s, "isotropic", eq);
+  r.steps = s.sim().step_count() - step0;
+  s.reports.push_back(r);
+  s.emit_row("isotropic");
+}
+
+}  // namespace granlab::procedures

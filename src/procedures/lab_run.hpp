@@ -1,0 +1,25 @@
+#pragma once
+// One complete virtual-laboratory test into a run folder (docs/outputs.md): the stages of
+// stages.hpp with history.csv, snapshots, restartable states and summary.json.
+
+#include <string>
+
+#include "procedures/lab_config.hpp"
+
+namespace granlab::procedures {
+
+struct RunOptions {
+  std::string out_dir;     // the run folder (created; refused if it holds a run, unless force)
+  std::string from_state;  // start from a saved prepared.state or isotropic.state ("" = fresh)
+  bool force = false;      // write into a folder that already holds a run
+  bool progress = true;    // progress line on stderr
+};
+
+// Runs the test. Throws granlab::Error on bad input or a failed run (files written so far are
+// complete: rows are flushed, states and summaries written atomically).
+void run_lab(const LabConfig& cfg, const RunOptions& options);
+
+// Stage of a saved state file ("prepared" or "isotropic"), from its sidecar <file>.stage.
+std::string saved_state_stage(const std::string& state_file);
+
+}  // namespace granlab::procedures
