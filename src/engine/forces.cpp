@@ -7,6 +7,7 @@
 #include "contact/law.hpp"
 #include "contact/motion.hpp"
 #include "contact/params.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/simulation.hpp"
 
 namespace granlab::engine {
@@ -34,9 +35,10 @@ void Simulation::evaluate_pairs(double dt_eval) {
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = t.i[k], j = t.j[k];
     const Vec3 d = box.minimum_image(x[i] - x[j]);  // from j to i
-    const auto m = contact::sphere_sphere_motion(d, v[i], w[i], r[i], v[j], w[j], r[j], dt_eval);
-    if (!m) {
-      if (t.active[k]) {  // the contact opened: its history is discarded (spec §3)
+    // Not touching (cheap test first): a contact that opened loses its history (spec §3).
+    const double reach = r[i] + r[j];
+    if (norm2(d) >= reach * reach) {
+      if (t.active[k]) {
         t.active[k] = 0;
         t.flags[k] = 0;
         t.state[k] = {};
@@ -48,13 +50,15 @@ void Simulation::evaluate_pairs(double dt_eval) {
       t.state[k] = {};
       t.active[k] = 1;
     }
-    const contact::ContactResult res = contact::evaluate(t.params[k], t.state[k], *m);
-    t.force_i[k] = res.force_i;
-    t.torque_i[k] = res.torque_i;
-    t.torque_j[k] = res.torque_j;
-    t.flags[k] = flags_of(res);
-    if constexpr (Ledger) t.dissipation[k] = res.dissipated;
-    bad |= m->u_n > frac * std::min(r[i], r[j]) ? 1 : 0;
+    // The law (bit-identical to contact::sphere_sphere_motion + contact::evaluate).
+    PairOutput out;
+    pair_kernel<Ledger>(t.params[k], t.state[k], d, v[i], w[i], r[i], v[j], w[j], r[j], dt_eval,
+                        out, Ledger ? &t.dissipation[k] : nullptr);
+    t.force_i[k] = out.force_i;
+    t.torque_i[k] = out.torque_i;
+    t.torque_j[k] = out.torque_j;
+    t.flags[k] = out.flags;
+    bad |= out.u_n > frac * std::min(r[i], r[j]) ? 1 : 0;
   }
   overlap_blown_ = overlap_blown_ || bad != 0;
 }
