@@ -80,7 +80,8 @@ SampleState measure(const engine::Simulation& sim, const ShearReference& ref) {
   s.step = sim.step_count();
   s.time_s = sim.time();
   s.box = wall_box(sim);
-  s.strain = measurements::wall_strain(ref.box, s.box);
+  // Before shearing there is no reference: strains are zero (measured against the box itself).
+  s.strain = measurements::wall_strain(ref.volume_m3 > 0.0 ? ref.box : s.box, s.box);
   s.stress = measurements::wall_stress(wall_forces(sim), s.box);
   s.void_ratio = measurements::void_ratio(s.box, sim.particles().radius);
   std::vector<Vec3> forces;

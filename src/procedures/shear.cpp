@@ -52,6 +52,7 @@ void shear_stage(LabSession& s) {
   for (double e : c.output.snapshot_strains) snaps.push_back(steps_for(e));
   std::sort(snaps.begin(), snaps.end());
 
+  bool warned_inertia = false;
   auto at = [&](std::int64_t k) {
     const double strain = static_cast<double>(k) * strain_per_step;
     SampleState st = s.emit_row("shear");
@@ -61,10 +62,13 @@ void shear_stage(LabSession& s) {
       s.on_progress("shear", static_cast<double>(k) / static_cast<double>(total),
                     fmt::format("eps_1 {:.2f} %, q {:.1f} kPa, e {:.4f}", 100 * st.strain.eps_1,
                                 st.stress.q / 1e3, st.void_ratio));
-    if (std::isfinite(st.inertial_number) && st.inertial_number > 1e-3)
+    if (std::isfinite(st.inertial_number) && st.inertial_number > 1e-3 && !warned_inertia) {
+      warned_inertia = true;
       s.warn(fmt::format("shear: inertial number {:.2e} > 1e-3 at eps_1 = {:.2f} %: not "
                          "quasi-static; lower shear.strain_rate",
-                         st.inertial_number, 100 * st.strain.eps_1));
+                         st.inertial_number, 100 * st.strain.eps_1) +
+             " (said once; the history has I at every row)");
+    }
   };
 
   at(0);

@@ -19,13 +19,28 @@ namespace {
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
 // Move the top wall down at the constant strain rate `rate` of the current height until it is
-// at `target` [m] (the last step lands on it).
-void compact_to(LabSession& s, const std::string& stage, double target, double rate) {
+// at `target` [m] (the last step lands on it). The particles are heavy (density scaling), so a
+// moving wall meets a dynamic resistance of order ρ c v (c: the wave speed of the packing):
+// whenever the top-wall stress stays above `max_stress` [Pa] for `window` steps, the wall
+// stops and the assembly relaxes (up to `relax_steps`); if the stress is still above
+// `max_stress` then, the assembly has jammed looser than the target and pushing on would
+// only crush it (returns false); otherwise compaction resumes.
+bool compact_to(LabSession& s, const std::string& stage, double target, double rate,
+                double max_stress, std::int64_t window, std::int64_t relax_steps) {
   engine::Simulation& sim = s.sim();
   const double dt = sim.config().dt;
   const double bottom = sim.wall(WallId::z_lo).position;
   const double start = sim.wall(WallId::z_hi).position;
-  const std::int64_t chunk = 200;
+  const std::int64_t chunk = 50;
+  std::int64_t loaded = 0;  // consecutive steps above max_stress
+  auto relax = [&] {
+    sim.set_wall_fixed(WallId::z_hi);
+    for (std::int64_t q = 0; q < relax_steps; ++q) {
+      s.advance(stage, 1);
+      if (sim.wall_stress(WallId::z_hi) < 0.5 * max_stress) return true;
+    }
+    return sim.wall_stress(WallId::z_hi) < max_stress;
+  };
   while (sim.wall(WallId::z_hi).position > target) {
     const double top = sim.wall(WallId::z_hi).position;
     double v = rate * (top - bottom);  // [m/s]
@@ -36,13 +51,22 @@ void compact_to(LabSession& s, const std::string& stage, double target, double r
       v = (top - target) / (static_cast<double>(n) * dt);
     }
     sim.set_wall_velocity(WallId::z_hi, -v);
-    s.advance(stage, n);
+    for (std::int64_t q = 0; q < n; ++q) {
+      s.advance(stage, 1);
+      loaded = sim.wall_stress(WallId::z_hi) > max_stress ? loaded + 1 : 0;
+      if (loaded >= window) {
+        if (!relax()) return false;  // jammed: the stress stays without the wall moving
+        loaded = 0;
+        break;  // resume at the rate of the new height
+      }
+    }
     if (s.on_progress)
       s.on_progress(stage, (start - sim.wall(WallId::z_hi).position) / (start - target),
                     fmt::format("compacting: top wall at {:.4f} mm, target {:.4f} mm",
                                 sim.wall(WallId::z_hi).position * 1e3, target * 1e3));
   }
   sim.set_wall_fixed(WallId::z_hi);
+  return true;
 }
 
 }  // namespace
@@ -115,7 +139,13 @@ void prepare_ucm(LabSession& s) {
     const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
     const double top = s.sim().wall(WallId::z_hi).position;
     if (target_top < top) {
-      compact_to(s, stage, target_top, P.compaction_strain_rate);
+      if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress, 20,
+                      5000))
+        s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
+                           "(it still carried preparation.vertical_stress = {:g} Pa after the "
+                           "wall stopped); compaction stopped there",
+                           stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
+                           P.void_ratios[k], P.vertical_stress));
     } else {
       s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
                          "compacted",
