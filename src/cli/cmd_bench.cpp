@@ -82,6 +82,7 @@ void run_bench(const BenchOptions& o) {
       "vmax_end=%.2e ke_end=%.2e kerot_end=%.2e neigh_builds=%lld\n",
       p.size(), static_cast<long long>(o.steps), loop_s, contacts_start, sim.contact_count(),
       std::sqrt(vmax2), ke, kerot, static_cast<long long>(sim.neighbour_builds() - builds_start));
+  std::fflush(stdout);
   const double per_contact = loop_s / static_cast<double>(o.steps) /
                              static_cast<double>(std::max<std::size_t>(1, contacts_start)) * 1e9;
   std::fprintf(stderr, "granlab bench: %.3g particle-steps/s, %.1f ns per contact per step, %d thread(s)\n",
