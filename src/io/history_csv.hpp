@@ -1,0 +1,81 @@
+#pragma once
+// HistoryWriter: a CSV time history (one header row of column names, then one row per call),
+// flushed after every row so that a crash keeps the rows written so far.
+//
+// Each column has a kind: real (printed "{:.10g}"; nan/inf print as nan/inf), integer (printed
+// exactly, never with an exponent) or text (printed as is, quoted per RFC 4180 if it holds a
+// comma, a quote or a line break). A row is a list of Cells; a Cell holds a double, an integer
+// or a string, and must suit its column: a real column takes a double or an integer; an
+// integer column takes an integer, or a double with an integral value; a text column takes a
+// string. Anything else throws granlab::Error naming the file and column.
+
+#include <cstdint>
+#include <cstdio>
+#include <initializer_list>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace granlab::io {
+
+enum class ColumnKind { real, integer, text };
+
+struct Column {
+  std::string name;
+  ColumnKind kind = ColumnKind::real;
+
+  Column(std::string name_, ColumnKind kind_ = ColumnKind::real)
+      : name(std::move(name_)), kind(kind_) {}
+  Column(const char* name_, ColumnKind kind_ = ColumnKind::real) : name(name_), kind(kind_) {}
+};
+
+// One value of a row. Implicit from double, any integer type, const char* and std::string,
+// so a row can be written as {step, time_s, "shear", eps_1, ...}.
+struct Cell {
+  std::variant<double, long long, std::string> value;
+
+  Cell(double v) : value(v) {}
+  Cell(int v) : value(static_cast<long long>(v)) {}
+  Cell(long v) : value(static_cast<long long>(v)) {}
+  Cell(long long v) : value(v) {}
+  Cell(unsigned v) : value(static_cast<long long>(v)) {}
+  Cell(unsigned long v);       // throws granlab::Error above the long long range
+  Cell(unsigned long long v);  // idem
+  Cell(const char* v) : value(std::string(v == nullptr ? "" : v)) {}
+  Cell(std::string v) : value(std::move(v)) {}
+};
+
+class HistoryWriter {
+ public:
+  // Create `path` and write the header. Column names must be non-empty, unique, without
+  // comma, quote or line break. An existing file is an error unless `overwrite`. Errors throw
+  // granlab::Error naming the path.
+  HistoryWriter(const std::string& path, std::vector<Column> columns, bool overwrite = false);
+  ~HistoryWriter();
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+  HistoryWriter(HistoryWriter&& other) noexcept;
+  HistoryWriter& operator=(HistoryWriter&& other) noexcept;
+
+  // Append one row (exactly one cell per column) and flush it to the file.
+  void row(std::span<const Cell> cells);
+  void row(std::initializer_list<Cell> cells) {
+    row(std::span<const Cell>(cells.begin(), cells.size()));
+  }
+
+  // Close the file now (the destructor closes it too, silently); errors throw.
+  void close();
+
+  const std::string& path() const { return path_; }
+  const std::vector<Column>& columns() const { return columns_; }
+  long rows_written() const { return rows_; }
+
+ private:
+  std::string path_;
+  std::vector<Column> columns_;
+  std::FILE* file_ = nullptr;
+  long rows_ = 0;
+};
+
+}  // namespace granlab::io
