@@ -18,52 +18,48 @@ namespace {
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
-// Move the top wall down at the constant strain rate `rate` of the current height until it is
-// at `target` [m] (the last step lands on it). The particles are heavy (density scaling), so a
-// moving wall meets a dynamic resistance of order ρ c v (c: the wave speed of the packing):
-// whenever the top-wall stress stays above `max_stress` [Pa] for `window` steps, the wall
-// stops and the assembly relaxes (up to `relax_steps`); if the stress is still above
-// `max_stress` then, the assembly has jammed looser than the target and pushing on would
-// only crush it (returns false); otherwise compaction resumes.
+// Move the top wall down to `target` [m] at the strain rate `rate` of the current height, but
+// never pressing harder than `max_stress` [Pa]: the wall is servo-controlled to max_stress with
+// its speed capped at rate × height. The particles are heavy (density scaling), so a moving
+// wall meets a dynamic resistance of order ρ c v (c: the wave speed of the packing); the servo
+// slows the wall down as that resistance builds up. The last step lands on the target. When
+// the wall has moved less than 1e-4 of the height in `window` steps while pressing at nearly
+// max_stress, the assembly has jammed looser than the target (returns false).
 bool compact_to(LabSession& s, const std::string& stage, double target, double rate,
-                double max_stress, std::int64_t window, std::int64_t relax_steps) {
+                double max_stress, double relaxation, std::int64_t window) {
   engine::Simulation& sim = s.sim();
   const double dt = sim.config().dt;
   const double bottom = sim.wall(WallId::z_lo).position;
   const double start = sim.wall(WallId::z_hi).position;
-  const std::int64_t chunk = 50;
-  std::int64_t loaded = 0;  // consecutive steps above max_stress
-  auto relax = [&] {
-    sim.set_wall_fixed(WallId::z_hi);
-    for (std::int64_t q = 0; q < relax_steps; ++q) {
-      s.advance(stage, 1);
-      if (sim.wall_stress(WallId::z_hi) < 0.5 * max_stress) return true;
-    }
-    return sim.wall_stress(WallId::z_hi) < max_stress;
-  };
-  while (sim.wall(WallId::z_hi).position > target) {
+  const std::int64_t chunk = 20;
+  double window_start_pos = start;
+  std::int64_t window_steps = 0;
+  while (true) {
     const double top = sim.wall(WallId::z_hi).position;
-    double v = rate * (top - bottom);  // [m/s]
-    const double steps_left = (top - target) / (v * dt);
-    std::int64_t n = chunk;
-    if (steps_left <= static_cast<double>(chunk)) {
-      n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(steps_left)));
-      v = (top - target) / (static_cast<double>(n) * dt);
-    }
-    sim.set_wall_velocity(WallId::z_hi, -v);
-    for (std::int64_t q = 0; q < n; ++q) {
+    const double v_cap = rate * (top - bottom);  // [m/s]
+    if (top - target <= v_cap * dt) {  // the last step: land on the target
+      sim.set_wall_velocity(WallId::z_hi, -(top - target) / dt);
       s.advance(stage, 1);
-      loaded = sim.wall_stress(WallId::z_hi) > max_stress ? loaded + 1 : 0;
-      if (loaded >= window) {
-        if (!relax()) return false;  // jammed: the stress stays without the wall moving
-        loaded = 0;
-        break;  // resume at the rate of the new height
+      break;
+    }
+    sim.set_wall_servo(WallId::z_hi, max_stress, walls::ServoSettings{relaxation, v_cap});
+    s.advance(stage, chunk);
+    window_steps += chunk;
+    if (window_steps >= window) {
+      const double moved = window_start_pos - sim.wall(WallId::z_hi).position;
+      if (moved < 1e-4 * (top - bottom) && sim.wall_stress(WallId::z_hi) > 0.9 * max_stress) {
+        sim.set_wall_fixed(WallId::z_hi);
+        return false;
       }
+      window_start_pos = sim.wall(WallId::z_hi).position;
+      window_steps = 0;
     }
     if (s.on_progress)
       s.on_progress(stage, (start - sim.wall(WallId::z_hi).position) / (start - target),
-                    fmt::format("compacting: top wall at {:.4f} mm, target {:.4f} mm",
-                                sim.wall(WallId::z_hi).position * 1e3, target * 1e3));
+                    fmt::format("compacting: top wall at {:.4f} mm, target {:.4f} mm, "
+                                "{:.1f} kPa",
+                                sim.wall(WallId::z_hi).position * 1e3, target * 1e3,
+                                sim.wall_stress(WallId::z_hi) / 1e3));
   }
   sim.set_wall_fixed(WallId::z_hi);
   return true;
@@ -139,11 +135,11 @@ void prepare_ucm(LabSession& s) {
     const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
     const double top = s.sim().wall(WallId::z_hi).position;
     if (target_top < top) {
-      if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress, 20,
-                      5000))
+      if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
+                      c.engine.servo_relaxation, 2000))
         s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
-                           "(it still carried preparation.vertical_stress = {:g} Pa after the "
-                           "wall stopped); compaction stopped there",
+                           "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
+                           "Pa, stopped moving); compaction stopped there",
                            stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
                            P.void_ratios[k], P.vertical_stress));
     } else {
