@@ -1,6 +1,7 @@
 // Run-time checks: blow-up detection (non-finite state, runaway speed or overlap) and the
 // time-step check against the critical step (integration/critical_timestep.hpp).
 
+#include "core/parallel.hpp"
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -35,7 +36,7 @@ void Simulation::check_blow_up_particles() const {
            norm2(P_.v[i]) > lim * lim || norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim;
   };
   int any = 0;
-#pragma omp parallel for schedule(static) reduction(| : any)
+#pragma omp parallel for schedule(static) reduction(| : any) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) any |= bad(i) ? 1 : 0;
   if (!any) return;
   std::size_t worst = n;

@@ -2,6 +2,7 @@
 // (src/contact) into contact-indexed arrays. Each contact is independent (parallel, any
 // schedule); the per-particle sums are taken afterwards in a fixed order (step.cpp).
 
+#include "core/parallel.hpp"
 #include <algorithm>
 
 #include "contact/law.hpp"
@@ -31,7 +32,7 @@ void Simulation::evaluate_pairs(double dt_eval) {
   const double* r = P_.radius.data();
   const Box box = box_;
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad)
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= parallel_min_items())
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = t.i[k], j = t.j[k];
     const Vec3 d = box.minimum_image(x[i] - x[j]);  // from j to i
@@ -79,7 +80,7 @@ void Simulation::evaluate_walls(double dt_eval) {
     velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
   }
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad)
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= parallel_min_items())
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = t.p[k];
     const int q = t.wall[k];

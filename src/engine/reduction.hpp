@@ -2,6 +2,7 @@
 // Deterministic parallel sums: fixed blocks (independent of the thread count), each summed in
 // index order, then the block sums in block order. Same bits at any number of threads.
 
+#include "core/parallel.hpp"
 #include <cstddef>
 #include <vector>
 
@@ -14,7 +15,7 @@ template <class T, class F>
 T block_sum(std::size_t n, F&& term) {
   const std::size_t nb = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<T> part(nb);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t b = 0; b < nb; ++b) {
     T s{};
     const std::size_t end = (b + 1) * kReductionBlock < n ? (b + 1) * kReductionBlock : n;

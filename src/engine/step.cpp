@@ -1,5 +1,6 @@
 // One time step of the engine, as named phases (velocity Verlet; see simulation.hpp).
 
+#include "core/parallel.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -71,7 +72,7 @@ void Simulation::evaluate_contacts(double dt_eval) {
 void Simulation::gather_forces() {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 f, m;
     for (std::uint32_t e = pairs_.inc_start[p]; e < pairs_.inc_start[p + 1]; ++e) {

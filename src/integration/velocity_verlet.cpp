@@ -1,3 +1,4 @@
+#include "core/parallel.hpp"
 #include "integration/velocity_verlet.hpp"
 
 namespace granlab::integration {
@@ -7,7 +8,7 @@ void kick(std::span<Vec3> v, std::span<Vec3> w, std::span<const Vec3> force,
           std::span<const Vec3> damping_torque, std::span<const double> inv_mass,
           std::span<const double> inv_inertia, double h) {
   const std::size_t n = v.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
     v[i] += (force[i] + damping_force[i]) * (inv_mass[i] * h);
     w[i] += (torque[i] + damping_torque[i]) * (inv_inertia[i] * h);
@@ -16,7 +17,7 @@ void kick(std::span<Vec3> v, std::span<Vec3> w, std::span<const Vec3> force,
 
 void drift(std::span<Vec3> x, std::span<const Vec3> v, double dt, const Box& box) {
   const std::size_t n = x.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 p = x[i] + v[i] * dt;
     for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);

@@ -1,3 +1,4 @@
+#include "core/parallel.hpp"
 #include "neighbour/pair_search.hpp"
 
 #include <algorithm>
@@ -45,7 +46,7 @@ std::vector<Pair> find_pairs(std::span<const Vec3> x, std::span<const double> r,
   constexpr std::size_t block = 512;
   const std::size_t nblocks = (n + block - 1) / block;
   std::vector<std::vector<Pair>> out(nblocks);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (n >= parallel_min_items())
   for (std::size_t blk = 0; blk < nblocks; ++blk) {
     std::vector<Pair>& local = out[blk];
     std::array<int, 27> cells{};

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include "assembly.hpp"
+#include "core/parallel.hpp"
 #include "contact/model.hpp"
 
 namespace granlab::engine {
@@ -25,6 +26,7 @@ struct Outcome {
 // moving walls, one periodic axis (y), small skin so that the lists are rebuilt often.
 Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 300) {
   omp_set_num_threads(threads);
+  parallel_min_items() = 0;  // parallel regions even for this small system
   testing::Lattice L;
   L.nx = L.ny = L.nz = 7;
   L.spacing = 2.02e-4;
@@ -53,6 +55,7 @@ Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 
   for (std::size_t i = 0; i < sim.particles().size(); ++i) r.sorted |= sim.particles().id[i] != i;
   r.ledger = sim.ledger();
   omp_set_num_threads(2);
+  parallel_min_items() = 4096;
   return r;
 }
 
