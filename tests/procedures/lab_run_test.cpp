@@ -1,0 +1,222 @@
+// The virtual laboratory end to end on a small sample: UCM targets, isotropic state, CTC and
+// PSC boundary conditions, energy balance, restart from a saved state, run-folder outputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "procedures/lab_config.hpp"
+#include "procedures/lab_run.hpp"
+#include "support/run_granlab.hpp"
+
+using namespace granlab;
+using namespace granlab::procedures;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 300 spheres in three layers in a 1 mm x 1 mm box; a short CTC to 1 % strain.
+const char* kSmallTest = R"(seed = 3
+[assembly]
+n_particles = 300
+box_x = 1.0e-3
+box_y = 1.0e-3
+[preparation]
+sample = "custom"
+void_ratios = [1.0, 0.95, 0.9]
+compaction_strain_rate = 1e-2
+equilibrium_max_steps = 20000
+[isotropic]
+max_steps = 100000
+[shear]
+test = "%TEST%"
+strain_rate = 5e-4
+final_strain = 0.01
+[output]
+snapshot_strains = [0.0, 0.01]
+history_strain_interval = 0.001
+figures = false
+)";
+
+LabConfig small_config(const std::string& test) {
+  std::string text = kSmallTest;
+  text.replace(text.find("%TEST%"), 6, test);
+  return read_lab_config_text(text, "small.toml");
+}
+
+struct History {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> lines;  // raw data lines
+  std::size_t col(const std::string& name) const {
+    for (std::size_t k = 0; k < header.size(); ++k)
+      if (header[k] == name) return k;
+    throw std::runtime_error("no column " + name);
+  }
+  double num(std::size_t row, const std::string& name) const {
+    return std::stod(rows[row][col(name)]);
+  }
+  std::vector<std::size_t> stage(const std::string& s) const {
+    std::vector<std::size_t> out;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (rows[k][col("stage")] == s) out.push_back(k);
+    return out;
+  }
+};
+
+History read_history(const fs::path& file) {
+  History h;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) h.header.push_back(c);
+  while (std::getline(in, line)) {
+    h.lines.push_back(line);
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    h.rows.push_back(cells);
+  }
+  return h;
+}
+
+class SmallLab : public ::testing::Test {
+ protected:
+  static fs::path dir;
+  static void SetUpTestSuite() {
+    dir = granlab::testing::scratch_dir("lab_ctc");
+    RunOptions o;
+    o.out_dir = dir.string();
+    o.progress = false;
+    run_lab(small_config("ctc"), o);
+  }
+};
+fs::path SmallLab::dir;
+
+}  // namespace
+
+TEST_F(SmallLab, WritesTheRunFolder) {
+  for (const char* f : {"config.resolved.toml", "history.csv", "summary.json", "prepared.state",
+                        "prepared.state.stage", "isotropic.state", "isotropic.state.stage",
+                        "snapshots.pvd", "snapshots/particles_000.vtu",
+                        "snapshots/particles_001.vtu", "snapshots/box_000.vtu"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const std::string summary = granlab::testing::read_file(dir / "summary.json");
+  for (const char* key : {"peak_phi_deg", "strain_at_peak", "residual_phi_deg", "q_cs", "p_cs",
+                          "e_cs", "CN_cs", "share_D_s", "share_D_r", "share_D_t", "share_D_damp",
+                          "share_D_visc", "share_elastic", "max_balance_error", "max_servo_error",
+                          "inertial_number_min", "inertial_number_max", "wall_clock_s", "steps"})
+    EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  // the resolved config reads back as a config
+  EXPECT_NO_THROW(read_lab_config_file((dir / "config.resolved.toml").string()));
+}
+
+TEST_F(SmallLab, UcmReachesEachLayerTarget) {
+  const History h = read_history(dir / "history.csv");
+  const std::vector<double> targets{1.0, 0.95, 0.9};
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const auto rows = h.stage("layer" + std::to_string(k + 1));
+    ASSERT_FALSE(rows.empty()) << k;
+    // the last row of a layer is taken after its equilibrium, with the top wall at the target
+    EXPECT_NEAR(h.num(rows.back(), "e"), targets[k], 1e-6) << "layer " << k + 1;
+  }
+}
+
+TEST_F(SmallLab, IsotropicStateHoldsSigma3) {
+  const History h = read_history(dir / "history.csv");
+  const auto rows = h.stage("isotropic");
+  ASSERT_FALSE(rows.empty());
+  // isotropic.stress_tolerance = 1 % on every wall (the stage's criterion)
+  for (const char* s : {"sigma_1", "sigma_2", "sigma_3"})
+    EXPECT_NEAR(h.num(rows.back(), s), 100e3, 1e3) << s;
+  EXPECT_LT(h.num(rows.back(), "unbalanced_ratio"), 1e-2);
+}
+
+TEST_F(SmallLab, CtcKeepsTheLateralStressAndClosesTheEnergyBalance) {
+  const History h = read_history(dir / "history.csv");
+  const auto rows = h.stage("shear");
+  ASSERT_GE(rows.size(), 10u);
+  // the test ends at the whole step nearest to 1 % (one step is 6.6e-6 of strain here)
+  EXPECT_NEAR(h.num(rows.back(), "eps_1"), 0.01, 5e-4 * 1.32e-2);
+  for (std::size_t r : rows) {
+    // lateral servo walls: σ2 = σ3 = 100 kPa within 5 % at this fast rate (reported each row)
+    EXPECT_NEAR(h.num(r, "sigma_3"), 100e3, 5e3);
+    EXPECT_NEAR(h.num(r, "sigma_2"), 100e3, 5e3);
+    EXPECT_LT(h.num(r, "servo_error"), 0.05);
+    EXPECT_LT(h.num(r, "balance_error"), 0.01);
+  }
+  // loading: the deviator grows
+  EXPECT_GT(h.num(rows.back(), "q"), 50e3);
+}
+
+TEST_F(SmallLab, ResumedFromTheSavedStateGivesTheSameShearingCurve) {
+  const fs::path again = granlab::testing::scratch_dir("lab_resume");
+  RunOptions o;
+  o.out_dir = again.string();
+  o.from_state = (dir / "isotropic.state").string();
+  o.progress = false;
+  run_lab(small_config("ctc"), o);
+  const History a = read_history(dir / "history.csv");
+  const History b = read_history(again / "history.csv");
+  const auto ra = a.stage("shear"), rb = b.stage("shear");
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t k = 0; k < ra.size(); ++k) EXPECT_EQ(a.lines[ra[k]], b.lines[rb[k]]) << k;
+}
+
+TEST_F(SmallLab, PscKeepsTheIntermediateStrainZero) {
+  const fs::path psc = granlab::testing::scratch_dir("lab_psc");
+  RunOptions o;
+  o.out_dir = psc.string();
+  o.from_state = (dir / "isotropic.state").string();
+  o.progress = false;
+  run_lab(small_config("psc"), o);
+  const History h = read_history(psc / "history.csv");
+  const auto rows = h.stage("shear");
+  ASSERT_GE(rows.size(), 10u);
+  for (std::size_t r : rows) {
+    EXPECT_EQ(h.num(r, "eps_2"), 0.0);  // y walls fixed
+    EXPECT_NEAR(h.num(r, "sigma_3"), 100e3, 5e3);
+  }
+  // plane strain: the intermediate stress rises above σ3
+  EXPECT_GT(h.num(rows.back(), "sigma_2"), 100e3);
+}
+
+TEST_F(SmallLab, RefusesToOverwriteARun) {
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.progress = false;
+  try {
+    run_lab(small_config("ctc"), o);
+    FAIL() << "expected a refusal";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("already holds a run"), std::string::npos);
+  }
+}
+
+TEST(LabCli, BadConfigIsRefusedBeforeAnyWork) {
+  const fs::path d = granlab::testing::scratch_dir("lab_cli_bad");
+  granlab::testing::write_file(d / "bad.toml", "[shear]\nfinal_strain = 2.0\n");
+  const auto r = granlab::testing::run_granlab(
+      "run " + (d / "bad.toml").string() + " --out " + (d / "out").string(), d);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("shear.final_strain = 2"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out"));  // nothing written
+}
+
+TEST(LabCli, PrintDefaultsIsAValidConfig) {
+  const fs::path d = granlab::testing::scratch_dir("lab_cli_defaults");
+  const auto r = granlab::testing::run_granlab("config --print-defaults", d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  granlab::testing::write_file(d / "defaults.toml", r.out);
+  const LabConfig c = read_lab_config_file((d / "defaults.toml").string());
+  EXPECT_EQ(c.resolved.to_toml(""), default_lab_config().resolved.to_toml(""));
+  EXPECT_NE(r.out.find("[model]"), std::string::npos);
+  EXPECT_NE(r.out.find("# [Pa]"), std::string::npos);
+}
