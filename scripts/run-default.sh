@@ -5,8 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-out=runs/default
-mkdir -p "$out"
-./build/granlab contact --figure "$out"
-./build/granlab theory --out "$out"
-echo "results in $out/"
+# The embedded default test: a scale model of the paper's dense CTC (beta = 0.3, 100 kPa).
+./build/granlab run --out runs/default --force
