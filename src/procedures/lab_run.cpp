@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -12,9 +13,11 @@
 #include "io/history_csv.hpp"
 #include "io/json_writer.hpp"
 #include "io/vtu_writer.hpp"
+#include "measurements/fabric.hpp"
 #include "measurements/measurement_sphere.hpp"
 #include "measurements/strength.hpp"
 #include "procedures/progress.hpp"
+#include "procedures/psd.hpp"
 #include "procedures/stages.hpp"
 
 namespace granlab::procedures {
@@ -31,6 +34,56 @@ std::vector<io::Column> history_columns() {
           "frac_rolling", "frac_twisting", "E_n", "E_s", "E_r", "E_t", "E_k", "D_s", "D_r",
           "D_t", "D_damp", "D_visc", "W", "balance_error", "unbalanced_ratio",
           "inertial_number", "servo_error"};
+}
+
+std::vector<io::Column> fabric_columns() {
+  std::vector<io::Column> c{{"step", ColumnKind::integer}, "eps_1", {"plane", ColumnKind::text},
+                            {"set", ColumnKind::text}, {"contacts", ColumnKind::integer}};
+  for (std::size_t b = 0; b < measurements::kFabricBins; ++b)
+    c.emplace_back(fmt::format("bin{:02}", b));
+  return c;
+}
+
+// The contact-normal roses (virtual-lab.md §5) of the current state, 8 rows: x–z and x–y
+// planes × all, sliding, rolling, twisting; contacts within 2 d_max of a wall left out.
+void write_fabric_rows(io::HistoryWriter& out, const engine::Simulation& sim, double eps_1) {
+  const auto& r = sim.particles().radius;
+  const double d_max = 2.0 * *std::max_element(r.begin(), r.end());
+  measurements::FabricOptions opt;
+  opt.wall_exclusion_m = 2.0 * d_max;
+  const auto fab = measurements::contact_fabric(contact_views(sim), wall_box(sim), opt);
+  auto put = [&](const char* plane, const measurements::Rose& rose) {
+    const std::pair<const char*, const std::array<double, measurements::kFabricBins>*> sets[] = {
+        {"all", &rose.all}, {"sliding", &rose.sliding}, {"rolling", &rose.rolling},
+        {"twisting", &rose.twisting}};
+    for (const auto& [name, bins] : sets) {
+      std::vector<io::Cell> row{sim.step_count(), eps_1, plane, name,
+                                static_cast<long>(rose.contacts)};
+      for (double v : *bins) row.emplace_back(v);
+      out.row(row);
+    }
+  };
+  put("xz", fab.xz);
+  put("xy", fab.xy);
+}
+
+// psd.csv: the generated assembly's % finer by weight (Fig. 9) beside the prescribed curve.
+void write_psd(const fs::path& file, const engine::Simulation& sim, const Psd& psd) {
+  std::vector<double> d;
+  for (double r : sim.particles().radius) d.push_back(2.0 * r);
+  const double lo = *std::min_element(d.begin(), d.end());
+  const double hi = *std::max_element(d.begin(), d.end());
+  std::vector<double> sieves;
+  for (int k = 0; k <= 50; ++k) sieves.push_back(lo + (hi - lo) * k / 50.0);
+  const auto curve = percent_finer_curve(d, sieves);
+  const auto g = gradation(d);
+  std::string text = fmt::format("# D10 = {:.6g} m, D50 = {:.6g} m, D60 = {:.6g} m, Cu = {:.4f}\n",
+                                 g.d10_m, g.d50_m, g.d60_m, g.cu);
+  text += "diameter_m,percent_finer,percent_finer_prescribed\n";
+  for (const auto& row : curve)
+    text += fmt::format("{:.10g},{:.10g},{:.10g}\n", row.diameter_m, row.percent_finer,
+                        psd_percent_finer(psd, row.diameter_m));
+  io::write_text_file_atomic(file.string(), text);
 }
 
 // The shearing curve, kept for the summary.
@@ -75,6 +128,13 @@ void write_snapshot(const fs::path& dir, int index, double strain, const engine:
   s.id = P.id;
   const std::string name = fmt::format("particles_{:03}.vtu", index);
   io::write_vtu((dir / name).string(), s);
+  // The same as plain CSV, for the figure scripts (Figs. 10 and 13).
+  std::string csv = "id,x,y,z,radius,layer,ux,uy,uz,contacts,sliding_contacts\n";
+  for (std::size_t k = 0; k < n; ++k)
+    csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:.6g},{:.6g},{},{}\n", P.id[k],
+                       P.x[k].x, P.x[k].y, P.x[k].z, P.radius[k], P.layer[k], disp[k].x,
+                       disp[k].y, disp[k].z, contacts[k], sliding[k]);
+  io::write_text_file_atomic((dir / fmt::format("particles_{:03}.csv", index)).string(), csv);
   pvd.add(strain, "snapshots/" + name);
   const std::string box_name = fmt::format("box_{:03}.vtu", index);
   const auto b = wall_box(sim);
@@ -132,6 +192,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
                            std::string(opt.from_state.empty() ? "" : "started from " + opt.from_state)));
 
   io::HistoryWriter history((dir / "history.csv").string(), history_columns(), opt.force);
+  io::HistoryWriter fabric((dir / "fabric.csv").string(), fabric_columns(), opt.force);
   ProgressLine progress(stderr, cfg.output.progress_seconds);
   LabSession s(cfg);
   ShearSeries shear;
@@ -149,6 +210,9 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
                  st.E_r, st.E_t, st.E_k, st.D_s, st.D_r, st.D_t, st.D_damp, st.D_visc, st.W,
                  st.balance_error, st.unbalanced_ratio, st.inertial_number, st.servo_error});
     if (stage == "shear") {
+      if (shear_start.empty())  // displacements of the snapshots are counted from here
+        for (std::size_t k = 0; k < s.sim().particles().size(); ++k)
+          shear_start[s.sim().particles().id[k]] = s.sim().particles().x[k];
       shear.eps_1.push_back(e.eps_1);
       shear.phi.push_back(q.phi_m_deg);
       shear.q.push_back(q.q);
@@ -159,13 +223,11 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
       shear.servo.push_back(st.servo_error);
       shear.inertial.push_back(st.inertial_number);
       shear.last = st;
+      write_fabric_rows(fabric, s.sim(), e.eps_1);
     }
   };
   if (cfg.output.snapshots) {
     s.on_snapshot = [&](double strain, const engine::Simulation& sim) {
-      if (shear_start.empty())
-        for (std::size_t k = 0; k < sim.particles().size(); ++k)
-          shear_start[sim.particles().id[k]] = sim.particles().x[k];
       write_snapshot(dir / "snapshots", snapshot_index++, strain, sim, shear_start, pvd);
       pvd.write((dir / "snapshots.pvd").string());
     };
@@ -181,6 +243,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   bool have_uniformity = false;
   if (start_stage == "fresh") {
     prepare_ucm(s);
+    write_psd(dir / "psd.csv", s.sim(), cfg.assembly.psd);
     vertical_stage(s);
     save_state(s.sim(), dir / "prepared.state", "prepared");
   } else {
@@ -203,6 +266,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   shear_stage(s);
   progress.finish();
   history.close();
+  fabric.close();
 
   // summary.json (docs/outputs.md)
   io::JsonObject sum;

@@ -62,6 +62,10 @@ std::vector<measurements::ContactView> pair_views(const engine::Simulation& sim,
 }
 }  // namespace
 
+std::vector<measurements::ContactView> contact_views(const engine::Simulation& sim) {
+  return pair_views(sim, nullptr);
+}
+
 double unbalanced_ratio(const engine::Simulation& sim) {
   std::vector<Vec3> forces;
   pair_views(sim, &forces);

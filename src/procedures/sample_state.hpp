@@ -4,9 +4,11 @@
 // Everything a history row of the lab holds.
 
 #include <string>
+#include <vector>
 
 #include "engine/simulation.hpp"
 #include "measurements/box.hpp"
+#include "measurements/contact_view.hpp"
 #include "measurements/contact_statistics.hpp"
 #include "measurements/coordination.hpp"
 #include "measurements/wall_stress.hpp"
@@ -47,6 +49,8 @@ measurements::WallForces wall_forces(const engine::Simulation& sim);
 double servo_error(const engine::Simulation& sim);
 // Unbalanced-force ratio over all particles and contacts (sphere–sphere and sphere–wall).
 double unbalanced_ratio(const engine::Simulation& sim);
+// The current sphere–sphere contacts as the measurements see them.
+std::vector<measurements::ContactView> contact_views(const engine::Simulation& sim);
 // Mean particle diameter [m].
 double mean_diameter(const engine::Simulation& sim);
 
