@@ -20,7 +20,7 @@ void add_run_command(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("run", "Run a virtual-laboratory test (preparation, isotropic "
                                         "compression, CTC or PSC shearing)");
   struct Args {
-    std::string config, out, from;
+    std::string config, out, from, stop_after;
     bool force = false, no_figures = false, quiet = false;
     int threads = 0;
   };
@@ -30,6 +30,9 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_option("--from", a->from,
                   "start from a saved DIR/prepared.state or DIR/isotropic.state");
   cmd->add_flag("--force", a->force, "write into a folder that already holds a run");
+  cmd->add_option("--stop-after", a->stop_after,
+                  "stop once the prepared or isotropic state is saved")
+      ->check(CLI::IsMember({"prepared", "isotropic"}));
   cmd->add_flag("--no-figures", a->no_figures, "do not draw the PNG plots");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: engine.threads of the config)")
@@ -48,13 +51,14 @@ void add_run_command(CLI::App& app, int& status) {
                       : "runs/" + std::filesystem::path(a->config).stem().string();
     opt.from_state = a->from;
     opt.force = a->force;
+    opt.stop_after = a->stop_after;
     opt.progress = !a->quiet;
     const long threads = a->threads > 0 ? a->threads : cfg.engine.threads;
     if (threads > 0) omp_set_num_threads(static_cast<int>(threads));
     std::fprintf(stderr, "granlab run: %s -> %s (%d threads)\n", cfg.title.c_str(),
                  opt.out_dir.c_str(), omp_get_max_threads());
     procedures::run_lab(cfg, opt);
-    if (cfg.output.figures && !a->no_figures) {
+    if (cfg.output.figures && !a->no_figures && opt.stop_after.empty()) {
       try {
         run_python_script("run_figures.py", {opt.out_dir});
       } catch (const Error& e) {

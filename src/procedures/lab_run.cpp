@@ -142,6 +142,39 @@ void write_snapshot(const fs::path& dir, int index, double strain, const engine:
   pvd.add(strain, "snapshots/" + box_name, 1);
 }
 
+// The identification of a run (also in summary.json), for campaigns and figures.
+void describe(io::JsonObject& sum, const LabConfig& cfg) {
+  sum.set("title", cfg.title);
+  sum.set("test", cfg.shear.test);
+  sum.set("sample", cfg.preparation.sample);
+  sum.set("e_ini_target", cfg.preparation.void_ratios.back());
+  sum.set("beta", cfg.model.beta);
+  sum.set("zeta_c", cfg.model.zeta_c);
+  sum.set("mu", cfg.model.mu);
+  sum.set("rolling", cfg.model.rolling);
+  sum.set("twisting", cfg.model.twisting);
+  sum.set("equal_stiffness", cfg.model.equal_stiffness);
+  sum.set("sigma3", cfg.isotropic.sigma3);
+  sum.set("strain_rate", cfg.shear.strain_rate);
+  sum.set("seed", static_cast<long>(cfg.seed));
+}
+
+io::JsonObject stage_json(const StageReport& r);
+
+// summary.json of a run stopped after preparation or isotropic compression.
+void write_stage_summary(const fs::path& dir, const LabConfig& cfg, const LabSession& s) {
+  io::JsonObject sum;
+  describe(sum, cfg);
+  sum.set("stopped_after", s.reports.empty() ? std::string("") : s.reports.back().name);
+  sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
+  sum.set("steps", static_cast<long>(s.sim().step_count()));
+  io::JsonObject stages;
+  for (const auto& r : s.reports) stages.set(r.name, stage_json(r));
+  sum.set("stages", stages);
+  sum.set("warnings", static_cast<long>(s.warnings.size()));
+  io::write_text_file_atomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+}
+
 void prepare_folder(const RunOptions& o) {
   if (o.out_dir.empty()) throw Error("run: no output folder given");
   const fs::path d(o.out_dir);
@@ -246,6 +279,11 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
     write_psd(dir / "psd.csv", s.sim(), cfg.assembly.psd);
     vertical_stage(s);
     save_state(s.sim(), dir / "prepared.state", "prepared");
+    if (opt.stop_after == "prepared") {
+      progress.finish();
+      write_stage_summary(dir, cfg, s);
+      return;
+    }
   } else {
     s.set_simulation(engine::Simulation::restore(opt.from_state));
     s.reports.push_back(StageReport{"restored", 0, 0.0, true, "from " + opt.from_state});
@@ -261,6 +299,11 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
       s.warn(fmt::format("uniformity check: void ratios of the {} measurement spheres deviate "
                          "up to {:.1f} % from their mean (allowed 10 %)",
                          uniformity.void_ratios.size(), 100 * uniformity.max_relative_deviation));
+    if (opt.stop_after == "isotropic") {
+      progress.finish();
+      write_stage_summary(dir, cfg, s);
+      return;
+    }
   }
   const SampleState before_shear = measure(s.sim(), ShearReference{wall_box(s.sim()), 0, 0, 0});
   shear_stage(s);
@@ -270,10 +313,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
 
   // summary.json (docs/outputs.md)
   io::JsonObject sum;
-  sum.set("title", cfg.title);
-  sum.set("test", cfg.shear.test);
-  sum.set("beta", cfg.model.beta);
-  sum.set("sigma3", cfg.isotropic.sigma3);
+  describe(sum, cfg);
   sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
   sum.set("e_before_shear", before_shear.void_ratio);
   sum.set("p_before_shear", before_shear.stress.p);

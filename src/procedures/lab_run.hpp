@@ -13,6 +13,8 @@ struct RunOptions {
   std::string from_state;  // start from a saved prepared.state or isotropic.state ("" = fresh)
   bool force = false;      // write into a folder that already holds a run
   bool progress = true;    // progress line on stderr
+  std::string stop_after;  // "" (run to the end), "prepared" or "isotropic": stop once that
+                           // state is saved (a campaign prepares samples once, shears many)
 };
 
 // Runs the test. Throws granlab::Error on bad input or a failed run (files written so far are
