@@ -17,6 +17,7 @@ int run_app(int argc, char** argv) {
   add_contact_command(app, status);
   add_run_command(app, status);
   add_config_command(app, status);
+  add_campaign_command(app, status);
   add_theory_command(app, status);
   add_bench_command(app, status);
   try {

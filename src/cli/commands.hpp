@@ -12,5 +12,6 @@ void add_bench_command(CLI::App& app, int& status);    // cmd_bench.cpp
 
 void add_run_command(CLI::App& app, int& status);     // cmd_run.cpp
 void add_config_command(CLI::App& app, int& status);  // cmd_run.cpp
+void add_campaign_command(CLI::App& app, int& status);  // cmd_campaign.cpp
 
 }  // namespace granlab::cli
