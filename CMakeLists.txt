@@ -61,7 +61,8 @@ granlab_module(engine DEPS granlab_core granlab_contact granlab_neighbour granla
                granlab_integration granlab_measurements OpenMP::OpenMP_CXX)
 granlab_module(probe DEPS granlab_contact granlab_io)
 granlab_module(procedures DEPS granlab_engine granlab_io)
-granlab_module(cli DEPS granlab_procedures granlab_probe granlab_theory granlab_io CLI11::CLI11 fmt::fmt)
+granlab_module(analysis DEPS granlab_measurements granlab_io)
+granlab_module(cli DEPS granlab_procedures granlab_probe granlab_theory granlab_io granlab_analysis CLI11::CLI11 fmt::fmt)
 
 add_executable(granlab src/main.cpp)
 target_link_libraries(granlab PRIVATE granlab_cli granlab_warnings)

@@ -20,6 +20,7 @@ int run_app(int argc, char** argv) {
   add_campaign_command(app, status);
   add_theory_command(app, status);
   add_bench_command(app, status);
+  add_figure_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

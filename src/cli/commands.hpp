@@ -9,6 +9,7 @@ namespace granlab::cli {
 void add_contact_command(CLI::App& app, int& status);  // cmd_contact.cpp
 void add_theory_command(CLI::App& app, int& status);   // cmd_theory.cpp
 void add_bench_command(CLI::App& app, int& status);    // cmd_bench.cpp
+void add_figure_command(CLI::App& app, int& status);   // cmd_figure.cpp
 
 void add_run_command(CLI::App& app, int& status);     // cmd_run.cpp
 void add_config_command(CLI::App& app, int& status);  // cmd_run.cpp
