@@ -121,5 +121,5 @@ TEST(FigureCli, ReportOnFakeRuns) {
                         "fig12_psc_ctc.png", "fig13_section.png", "fig14_friction_angles.png",
                         "fig15_fabric.png", "fig16_csl.png", "fig20_energy.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << text;
-  fs::remove_all(root);
+  if (!std::getenv("GRANLAB_KEEP")) fs::remove_all(root);
 }
