@@ -87,26 +87,15 @@ History read_history(const fs::path& file) {
   return h;
 }
 
-class SmallLab : public ::testing::Test {
- protected:
-  static fs::path dir;
-  static void SetUpTestSuite() {
-    dir = granlab::testing::scratch_dir("lab_ctc");
-    RunOptions o;
-    o.out_dir = dir.string();
-    o.progress = false;
-    run_lab(small_config("ctc"), o);
-  }
-};
-fs::path SmallLab::dir;
-
-}  // namespace
-
-TEST_F(SmallLab, WritesTheRunFolder) {
+// One preparation serves every check: ctest runs each TEST in its own process, so the checks
+// of the one run are sections of one test (a per-process fixture would prepare it 7 times).
+void check_run_folder(const fs::path& dir) {
+  SCOPED_TRACE("run folder");
   for (const char* f : {"config.resolved.toml", "history.csv", "summary.json", "prepared.state",
                         "prepared.state.stage", "isotropic.state", "isotropic.state.stage",
                         "snapshots.pvd", "snapshots/particles_000.vtu",
-                        "snapshots/particles_001.vtu", "snapshots/box_000.vtu"})
+                        "snapshots/particles_001.vtu", "snapshots/box_000.vtu", "fabric.csv",
+                        "psd.csv"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   const std::string summary = granlab::testing::read_file(dir / "summary.json");
   for (const char* key : {"peak_phi_deg", "strain_at_peak", "residual_phi_deg", "q_cs", "p_cs",
@@ -118,8 +107,8 @@ TEST_F(SmallLab, WritesTheRunFolder) {
   EXPECT_NO_THROW(read_lab_config_file((dir / "config.resolved.toml").string()));
 }
 
-TEST_F(SmallLab, UcmReachesEachLayerTarget) {
-  const History h = read_history(dir / "history.csv");
+void check_ucm_targets(const History& h) {
+  SCOPED_TRACE("UCM reaches each layer target");
   const std::vector<double> targets{1.0, 0.95, 0.9};
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const auto rows = h.stage("layer" + std::to_string(k + 1));
@@ -129,8 +118,8 @@ TEST_F(SmallLab, UcmReachesEachLayerTarget) {
   }
 }
 
-TEST_F(SmallLab, IsotropicStateHoldsSigma3) {
-  const History h = read_history(dir / "history.csv");
+void check_isotropic(const History& h) {
+  SCOPED_TRACE("isotropic state holds sigma3");
   const auto rows = h.stage("isotropic");
   ASSERT_FALSE(rows.empty());
   // isotropic.stress_tolerance = 1 % on every wall (the stage's criterion)
@@ -139,8 +128,8 @@ TEST_F(SmallLab, IsotropicStateHoldsSigma3) {
   EXPECT_LT(h.num(rows.back(), "unbalanced_ratio"), 1e-2);
 }
 
-TEST_F(SmallLab, CtcKeepsTheLateralStressAndClosesTheEnergyBalance) {
-  const History h = read_history(dir / "history.csv");
+void check_ctc(const History& h) {
+  SCOPED_TRACE("CTC keeps the lateral stress and closes the energy balance");
   const auto rows = h.stage("shear");
   ASSERT_GE(rows.size(), 10u);
   // the test ends at the whole step nearest to 1 % (one step is 6.6e-6 of strain here)
@@ -156,7 +145,8 @@ TEST_F(SmallLab, CtcKeepsTheLateralStressAndClosesTheEnergyBalance) {
   EXPECT_GT(h.num(rows.back(), "q"), 50e3);
 }
 
-TEST_F(SmallLab, ResumedFromTheSavedStateGivesTheSameShearingCurve) {
+void check_resume(const fs::path& dir) {
+  SCOPED_TRACE("resumed from the saved state gives the same shearing curve");
   const fs::path again = granlab::testing::scratch_dir("lab_resume");
   RunOptions o;
   o.out_dir = again.string();
@@ -170,7 +160,8 @@ TEST_F(SmallLab, ResumedFromTheSavedStateGivesTheSameShearingCurve) {
   for (std::size_t k = 0; k < ra.size(); ++k) EXPECT_EQ(a.lines[ra[k]], b.lines[rb[k]]) << k;
 }
 
-TEST_F(SmallLab, PscKeepsTheIntermediateStrainZero) {
+void check_psc(const fs::path& dir) {
+  SCOPED_TRACE("PSC keeps the intermediate strain zero");
   const fs::path psc = granlab::testing::scratch_dir("lab_psc");
   RunOptions o;
   o.out_dir = psc.string();
@@ -188,16 +179,35 @@ TEST_F(SmallLab, PscKeepsTheIntermediateStrainZero) {
   EXPECT_GT(h.num(rows.back(), "sigma_2"), 100e3);
 }
 
-TEST_F(SmallLab, RefusesToOverwriteARun) {
+void check_refuses_overwrite(const fs::path& dir) {
+  SCOPED_TRACE("refuses to overwrite a run");
   RunOptions o;
   o.out_dir = dir.string();
   o.progress = false;
   try {
     run_lab(small_config("ctc"), o);
-    FAIL() << "expected a refusal";
+    ADD_FAILURE() << "expected a refusal";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("already holds a run"), std::string::npos);
   }
+}
+
+}  // namespace
+
+TEST(SmallLab, PrepareShearRestartAndPlaneStrain) {
+  const fs::path dir = granlab::testing::scratch_dir("lab_ctc");
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.progress = false;
+  run_lab(small_config("ctc"), o);
+  check_run_folder(dir);
+  const History h = read_history(dir / "history.csv");
+  check_ucm_targets(h);
+  check_isotropic(h);
+  check_ctc(h);
+  check_resume(dir);
+  check_psc(dir);
+  check_refuses_overwrite(dir);
 }
 
 TEST(LabCli, BadConfigIsRefusedBeforeAnyWork) {
