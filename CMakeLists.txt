@@ -32,6 +32,8 @@ if(GRANLAB_NATIVE)
 endif()
 # No floating-point contraction: results must not depend on the compiler's FMA choices.
 target_compile_options(granlab_warnings INTERFACE -ffp-contract=off)
+# sqrt need not set errno (no branch around every sqrtsd); results are unchanged.
+target_compile_options(granlab_warnings INTERFACE -fno-math-errno)
 
 # granlab_module(NAME DEPS ...): a static library from src/NAME/*.cpp (header-only if none).
 function(granlab_module NAME)

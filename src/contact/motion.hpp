@@ -1,7 +1,9 @@
 #pragma once
 // Relative motion of the two bodies at a contact over one time step (Eqs. 32–33), with the
 // conventions of spec §4: n points from j to i; all quantities are of i relative to j.
+// Inline: these run once per contact per step in the engine's force loop.
 
+#include <cmath>
 #include <optional>
 
 #include "core/vec3.hpp"
@@ -20,18 +22,73 @@ struct ContactMotion {
   double dt = 0.0;      // time step [s]
 };
 
+namespace detail {
+
+// Increments from the relative velocity v_c of i's contact point with respect to j's
+// (Eq. 32) and the relative angular velocity (Eq. 33).
+inline void fill_increments(ContactMotion& m, const Vec3& v_c, const Vec3& w_rel, double spin_mean) {
+  const double vn = dot(v_c, m.n);        // < 0 = approach
+  m.du_n = -vn * m.dt;                    // overlap growth
+  m.du_s = (v_c - vn * m.n) * m.dt;       // Eq. 32b: Δu_s = u̇_s Δt
+  m.dtheta = w_rel * m.dt;                // Eq. 33: Δθ = (ω_i − ω_j) Δt
+  m.dspin = spin_mean * m.dt;
+}
+
+}  // namespace detail
+
+// Sphere i and sphere j that are known to overlap: dist2 = |d_ij|² < (r_i + r_j)², d_ij =
+// x_i − x_j (minimum image). For callers that have already made the cheap overlap test
+// (the engine's force loop); sphere_sphere_motion below is the checked form.
+inline ContactMotion sphere_sphere_motion_touching(const Vec3& d_ij, double dist2, const Vec3& v_i,
+                                                   const Vec3& w_i, double r_i, const Vec3& v_j,
+                                                   const Vec3& w_j, double r_j, double dt) {
+  // sqrt and division side by side (not one after the other): 1/|d| = |d| · (1/|d|²).
+  const double dist = std::sqrt(dist2);
+  const double inv_dist2 = 1.0 / dist2;
+  ContactMotion m;
+  m.n = d_ij * (dist * inv_dist2);  // from j to i
+  m.u_n = (r_i + r_j) - dist;
+  m.arm_i = r_i - 0.5 * m.u_n;  // r'_i
+  m.arm_j = r_j - 0.5 * m.u_n;  // r'_j
+  m.dt = dt;
+  // Eq. 32: v_c = v_i − v_j + r'_i n × ω_i + r'_j n × ω_j
+  const Vec3 v_c = v_i - v_j + cross(m.n, w_i * m.arm_i + w_j * m.arm_j);
+  detail::fill_increments(m, v_c, w_i - w_j, 0.5 * dot(w_i + w_j, m.n));
+  return m;
+}
+
 // Sphere i and sphere j. d_ij = x_i − x_j (already minimum-imaged in a periodic box) [m];
 // velocities [m/s], angular velocities [rad/s], radii [m]. Branch lengths r'_s = r_s − u_n/2.
 // Returns nothing when the spheres do not overlap.
-std::optional<ContactMotion> sphere_sphere_motion(const Vec3& d_ij, const Vec3& v_i,
-                                                  const Vec3& w_i, double r_i, const Vec3& v_j,
-                                                  const Vec3& w_j, double r_j, double dt);
+inline std::optional<ContactMotion> sphere_sphere_motion(const Vec3& d_ij, const Vec3& v_i,
+                                                         const Vec3& w_i, double r_i,
+                                                         const Vec3& v_j, const Vec3& w_j,
+                                                         double r_j, double dt) {
+  const double dist2 = norm2(d_ij);
+  const double reach = r_i + r_j;
+  if (dist2 >= reach * reach) return std::nullopt;
+  return sphere_sphere_motion_touching(d_ij, dist2, v_i, w_i, r_i, v_j, w_j, r_j, dt);
+}
 
 // Sphere i and a planar wall through point p with unit normal n_w pointing into the
 // sphere's side, moving (translating) at v_w. Branch length r_i − u_n (contact point on the
 // plane). Returns nothing when the sphere does not reach the plane.
-std::optional<ContactMotion> sphere_wall_motion(const Vec3& x_i, const Vec3& v_i, const Vec3& w_i,
-                                                double r_i, const Vec3& p, const Vec3& n_w,
-                                                const Vec3& v_w, double dt);
+inline std::optional<ContactMotion> sphere_wall_motion(const Vec3& x_i, const Vec3& v_i,
+                                                       const Vec3& w_i, double r_i, const Vec3& p,
+                                                       const Vec3& n_w, const Vec3& v_w,
+                                                       double dt) {
+  const double gap = dot(x_i - p, n_w);  // distance of the centre from the plane
+  if (gap >= r_i) return std::nullopt;
+  ContactMotion m;
+  m.n = n_w;  // from the wall (j) to the sphere (i)
+  m.u_n = r_i - gap;
+  m.arm_i = gap;  // contact point on the plane: r_i − u_n
+  m.arm_j = 0.0;
+  m.dt = dt;
+  // The wall translates without spinning: its contact point moves at v_w.
+  const Vec3 v_c = v_i - v_w + cross(m.n, w_i * m.arm_i);
+  detail::fill_increments(m, v_c, w_i, 0.5 * dot(w_i, m.n));
+  return m;
+}
 
 }  // namespace granlab::contact

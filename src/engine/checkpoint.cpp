@@ -3,7 +3,8 @@
 //
 // Saved: config, box, walls, ledger, step and build counters, every particle array (incl. the
 // last forces, needed for the next half-kick) and every active contact by ids with params and
-// history. On restore the neighbour lists are rebuilt and the histories adopted by ids; as no
+// history, and with the last forces, torques and flags (what a measurement reads between
+// steps). On restore the neighbour lists are rebuilt and the histories adopted by ids; as no
 // contact is ever missed, the trajectory does not depend on when lists are built, so the
 // continuation is bit-identical (tests/engine/test_checkpoint.cpp).
 
@@ -20,7 +21,7 @@ namespace granlab::engine {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'R', 'N', 'L', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: contact records carry the last forces
 
 class Writer {
  public:

@@ -25,6 +25,7 @@ void adopt_history(Table& t, const std::vector<std::pair<std::uint64_t, std::uin
       t.flags[k] = history[h].flags;
       t.params[k] = history[h].params;
       t.state[k] = history[h].state;
+      t.out[k] = history[h].forces;
     }
   }
 }
@@ -32,13 +33,13 @@ void adopt_history(Table& t, const std::vector<std::pair<std::uint64_t, std::uin
 }  // namespace
 
 std::vector<ContactRecord> PairTable::records(std::span<const ParticleId> ids) const {
-  std::vector<ContactRecord> out;
+  std::vector<ContactRecord> recs;
   for (std::size_t k = 0; k < size(); ++k) {
     if (!active[k]) continue;
-    out.push_back({ids[i[k]], ids[j[k]], flags[k], params[k], state[k]});
+    recs.push_back({ids[i[k]], ids[j[k]], flags[k], params[k], state[k], out[k]});
   }
-  std::sort(out.begin(), out.end());
-  return out;
+  std::sort(recs.begin(), recs.end());
+  return recs;
 }
 
 void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const ParticleId> ids,
@@ -58,9 +59,7 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   flags.assign(n, 0);
   params.assign(n, {});
   state.assign(n, {});
-  force_i.assign(n, {});
-  torque_i.assign(n, {});
-  torque_j.assign(n, {});
+  out.assign(n, {});
   dissipation.assign(n, {});
   adopt_history(*this, keys, history);
 
@@ -79,21 +78,27 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
     inc[fill[i[k]]++] = kk << 1;
     inc[fill[j[k]]++] = (kk << 1) | 1u;
   }
+  inc_mid.assign(np, 0);
   for (std::size_t p = 0; p < np; ++p) {
     auto partner = [&](std::uint32_t e) { return (e & 1u) ? ids[i[e >> 1]] : ids[j[e >> 1]]; };
-    std::sort(inc.begin() + inc_start[p], inc.begin() + inc_start[p + 1],
-              [&](std::uint32_t x, std::uint32_t y) { return partner(x) < partner(y); });
+    const auto first = inc.begin() + inc_start[p], last = inc.begin() + inc_start[p + 1];
+    std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return partner(x) < partner(y); });
+    // Partners of lower id (p is j, bit set) first, then of higher id (p is i).
+    std::uint32_t mid = inc_start[p];
+    while (mid < inc_start[p + 1] && (inc[mid] & 1u)) ++mid;
+    inc_mid[p] = mid;
+    for (auto e = first; e != last; ++e) *e >>= 1;  // keep the pair index only
   }
 }
 
 std::vector<ContactRecord> WallContactTable::records(std::span<const ParticleId> ids) const {
-  std::vector<ContactRecord> out;
+  std::vector<ContactRecord> recs;
   for (std::size_t k = 0; k < size(); ++k) {
     if (!active[k]) continue;
-    out.push_back({ids[p[k]], wall[k], flags[k], params[k], state[k]});
+    recs.push_back({ids[p[k]], wall[k], flags[k], params[k], state[k], out[k]});
   }
-  std::sort(out.begin(), out.end());
-  return out;
+  std::sort(recs.begin(), recs.end());
+  return recs;
 }
 
 void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates,
@@ -115,8 +120,7 @@ void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t
   flags.assign(n, 0);
   params.assign(n, {});
   state.assign(n, {});
-  force.assign(n, {});
-  torque.assign(n, {});
+  out.assign(n, {});
   dissipation.assign(n, {});
   adopt_history(*this, keys, history);
   first.assign(ids.size(), 0);

@@ -20,7 +20,17 @@ namespace granlab::engine {
 // Flags of the last evaluation (bit set).
 enum ContactFlag : std::uint8_t { kSliding = 1, kRolling = 2, kTwisting = 4 };
 
-// One active contact, by ids: what survives rebuilds and goes into checkpoints.
+// What the last evaluation of a contact gave, about the centres (for the per-particle sums
+// and for measurements between steps). For a wall contact torque_j is unused.
+struct ContactForces {
+  Vec3 force_i;   // total force on i [N]
+  Vec3 torque_i;  // moment about i's centre [N m]
+  Vec3 torque_j;  // moment about j's centre [N m]
+};
+
+// One active contact, by ids: what survives rebuilds and goes into checkpoints — the history
+// and everything a measurement reads (the last forces and flags), so that a restored or
+// rebuilt table reads the same as before.
 // For a sphere–sphere contact a < b are particle ids; for a wall contact a is the particle id
 // and b the wall index (0..5).
 struct ContactRecord {
@@ -29,6 +39,7 @@ struct ContactRecord {
   std::uint8_t flags = 0;
   contact::ContactParams params;
   contact::ContactState state;
+  ContactForces forces;
   friend bool operator<(const ContactRecord& l, const ContactRecord& r) {
     return l.a != r.a ? l.a < r.a : l.b < r.b;
   }
@@ -52,12 +63,13 @@ class PairTable {
   std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
   std::vector<contact::ContactParams> params;  // valid while active
   std::vector<contact::ContactState> state;    // valid while active
-  std::vector<Vec3> force_i;                   // total force on i [N]
-  std::vector<Vec3> torque_i, torque_j;        // moments about the centres [N m]
+  std::vector<ContactForces> out;              // last evaluation (valid while active)
   std::vector<contact::Dissipation> dissipation;  // last step's (ledger on) [J]
-  // Per particle p, its pairs sorted by partner id: entries inc[inc_start[p] .. inc_start[p+1])
-  // are (k << 1) | (p is j of pair k).
-  std::vector<std::uint32_t> inc_start, inc;
+  // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
+  // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs
+  // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]). A pair
+  // that is not touching has out[k] = 0, so the per-particle sums need no test.
+  std::vector<std::uint32_t> inc_start, inc_mid, inc;
 };
 
 // Sphere–wall contacts, sorted by (particle id, wall). The normal is the wall's inward normal.
@@ -74,7 +86,7 @@ class WallContactTable {
   std::vector<std::uint8_t> active, flags;
   std::vector<contact::ContactParams> params;
   std::vector<contact::ContactState> state;
-  std::vector<Vec3> force, torque;             // on the particle [N], [N m]
+  std::vector<ContactForces> out;              // on the particle (torque_j unused)
   std::vector<contact::Dissipation> dissipation;
   // Per particle index, its wall contacts are entries [first[p], first[p] + count[p]).
   std::vector<std::uint32_t> first;

@@ -8,19 +8,18 @@
 #include "contact/law.hpp"
 #include "contact/motion.hpp"
 #include "contact/params.hpp"
-#include "engine/pair_kernel.hpp"
 #include "engine/simulation.hpp"
 
 namespace granlab::engine {
 
 namespace {
-std::uint8_t flags_of(const contact::ContactResult& r) {
+inline std::uint8_t flags_of(const contact::ContactResult& r) {
   return static_cast<std::uint8_t>((r.sliding ? kSliding : 0) | (r.rolling ? kRolling : 0) |
                                    (r.twisting ? kTwisting : 0));
 }
 }  // namespace
 
-template <bool Ledger>
+template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
   PairTable& t = pairs_;
   const std::size_t n = t.size();
@@ -30,36 +29,45 @@ void Simulation::evaluate_pairs(double dt_eval) {
   const Vec3* v = P_.v.data();
   const Vec3* w = P_.w.data();
   const double* r = P_.radius.data();
+  const std::uint32_t* ti = t.i.data();
+  const std::uint32_t* tj = t.j.data();
+  std::uint8_t* active = t.active.data();
+  std::uint8_t* flags = t.flags.data();
+  contact::ContactParams* params = t.params.data();
+  contact::ContactState* state = t.state.data();
+  ContactForces* out = t.out.data();
+  contact::Dissipation* diss = t.dissipation.data();
   const Box box = box_;
   int bad = 0;
 #pragma omp parallel for schedule(static) reduction(| : bad) if (n >= parallel_min_items())
   for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = t.i[k], j = t.j[k];
+    const std::uint32_t i = ti[k], j = tj[k];
     const Vec3 d = box.minimum_image(x[i] - x[j]);  // from j to i
-    // Not touching (cheap test first): a contact that opened loses its history (spec §3).
+    // Not touching (cheap test first, no sqrt): a contact that opened loses its history.
     const double reach = r[i] + r[j];
-    if (norm2(d) >= reach * reach) {
-      if (t.active[k]) {
-        t.active[k] = 0;
-        t.flags[k] = 0;
-        t.state[k] = {};
+    const double dist2 = norm2(d);
+    if (dist2 >= reach * reach) {
+      if (active[k]) {
+        active[k] = 0;
+        flags[k] = 0;
+        state[k] = {};
+        out[k] = {};  // the per-particle sums add it unconditionally
       }
       continue;
     }
-    if (!t.active[k]) {  // a new contact: parameters once, history from zero
-      t.params[k] = contact::sphere_sphere_params(model, r[i], r[j]);
-      t.state[k] = {};
-      t.active[k] = 1;
+    if (!active[k]) {  // a new contact: parameters once, history from zero
+      params[k] = contact::sphere_sphere_params(model, r[i], r[j]);
+      state[k] = {};
+      active[k] = 1;
     }
-    // The law (bit-identical to contact::sphere_sphere_motion + contact::evaluate).
-    PairOutput out;
-    pair_kernel<Ledger>(t.params[k], t.state[k], d, v[i], w[i], r[i], v[j], w[j], r[j], dt_eval,
-                        out, Ledger ? &t.dissipation[k] : nullptr);
-    t.force_i[k] = out.force_i;
-    t.torque_i[k] = out.torque_i;
-    t.torque_j[k] = out.torque_j;
-    t.flags[k] = out.flags;
-    bad |= out.u_n > frac * std::min(r[i], r[j]) ? 1 : 0;
+    // The law of src/contact, inline (contact-model.md §3–5).
+    const contact::ContactMotion m =
+        contact::sphere_sphere_motion_touching(d, dist2, v[i], w[i], r[i], v[j], w[j], r[j], dt_eval);
+    const contact::ContactResult res = contact::evaluate_as<Ledger, Dashpots>(params[k], state[k], m);
+    out[k] = {res.force_i, res.torque_i, res.torque_j};
+    flags[k] = flags_of(res);
+    if constexpr (Ledger) diss[k] = res.dissipated;
+    bad |= m.u_n > frac * std::min(r[i], r[j]) ? 1 : 0;
   }
   overlap_blown_ = overlap_blown_ || bad != 0;
 }
@@ -99,9 +107,8 @@ void Simulation::evaluate_walls(double dt_eval) {
       t.state[k] = {};
       t.active[k] = 1;
     }
-    const contact::ContactResult res = contact::evaluate(t.params[k], t.state[k], *m);
-    t.force[k] = res.force_i;
-    t.torque[k] = res.torque_i;
+    const contact::ContactResult res = contact::evaluate(t.params[k], t.state[k], *m, Ledger);
+    t.out[k] = {res.force_i, res.torque_i, {}};
     t.flags[k] = flags_of(res);
     if constexpr (Ledger) t.dissipation[k] = res.dissipated;
     bad |= m->u_n > frac * P_.radius[i] ? 1 : 0;
@@ -109,8 +116,10 @@ void Simulation::evaluate_walls(double dt_eval) {
   overlap_blown_ = overlap_blown_ || bad != 0;
 }
 
-template void Simulation::evaluate_pairs<true>(double);
-template void Simulation::evaluate_pairs<false>(double);
+template void Simulation::evaluate_pairs<true, true>(double);
+template void Simulation::evaluate_pairs<false, true>(double);
+template void Simulation::evaluate_pairs<true, false>(double);
+template void Simulation::evaluate_pairs<false, false>(double);
 template void Simulation::evaluate_walls<true>(double);
 template void Simulation::evaluate_walls<false>(double);
 
@@ -124,7 +133,7 @@ void Simulation::sum_wall_forces() {
   for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
     if (!wall_contacts_.active[k]) continue;
     walls::Wall& wall = walls_[wall_contacts_.wall[k]];
-    wall.force += wall_contacts_.force[k];
+    wall.force += wall_contacts_.out[k].force_i;
     wall.contact_stiffness += wall_contacts_.params[k].K_n;
     ++wall.contacts;
   }

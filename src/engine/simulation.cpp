@@ -258,7 +258,7 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     c.normal = d / dist;
     c.overlap = P_.radius[i] + P_.radius[j] - dist;
     c.contact_point = P_.x[i] - c.normal * (P_.radius[i] - 0.5 * c.overlap);
-    c.force_i = pairs_.force_i[k];
+    c.force_i = pairs_.out[k].force_i;
     c.params = &pairs_.params[k];
     c.state = &pairs_.state[k];
     c.F_n_elastic = c.params->K_n * c.overlap;
@@ -278,7 +278,7 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     const double gap = (P_.x[i][a] - walls_[wall_contacts_.wall[k]].position) * c.normal[a];
     c.overlap = P_.radius[i] - gap;
     c.contact_point = P_.x[i] - c.normal * gap;
-    c.force_i = wall_contacts_.force[k];
+    c.force_i = wall_contacts_.out[k].force_i;
     c.params = &wall_contacts_.params[k];
     c.state = &wall_contacts_.state[k];
     c.F_n_elastic = c.params->K_n * c.overlap;

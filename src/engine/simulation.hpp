@@ -126,7 +126,7 @@ class Simulation {
   void rebuild_neighbours(bool allow_sort);  // neighbours.cpp
   void rebuild_tables(const std::vector<ContactRecord>& pair_history,
                       const std::vector<ContactRecord>& wall_history);
-  template <bool Ledger> void evaluate_pairs(double dt_eval);  // forces.cpp
+  template <bool Ledger, bool Dashpots> void evaluate_pairs(double dt_eval);  // forces.cpp
   template <bool Ledger> void evaluate_walls(double dt_eval);
   void sum_wall_forces();
   void check_blow_up_particles() const;   // checks.cpp

@@ -59,11 +59,14 @@ void Simulation::update_neighbours() {
 
 void Simulation::evaluate_contacts(double dt_eval) {
   overlap_blown_ = false;
+  // The law's variant is chosen once per pass: ledger on/off, dashpots on/off (every
+  // contact's c_n, c_s, c_r, c_t derive from the model's c_n, c_s).
+  const bool dashpots = cfg_.model.c_n > 0.0 || cfg_.model.c_s > 0.0;
   if (cfg_.ledger) {
-    evaluate_pairs<true>(dt_eval);
+    dashpots ? evaluate_pairs<true, true>(dt_eval) : evaluate_pairs<true, false>(dt_eval);
     evaluate_walls<true>(dt_eval);
   } else {
-    evaluate_pairs<false>(dt_eval);
+    dashpots ? evaluate_pairs<false, true>(dt_eval) : evaluate_pairs<false, false>(dt_eval);
     evaluate_walls<false>(dt_eval);
   }
   if (overlap_blown_) report_overlap_blow_up();
@@ -75,23 +78,26 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 f, m;
-    for (std::uint32_t e = pairs_.inc_start[p]; e < pairs_.inc_start[p + 1]; ++e) {
-      const std::uint32_t entry = pairs_.inc[e];
-      const std::uint32_t k = entry >> 1;
-      if (!pairs_.active[k]) continue;
-      if (entry & 1u) {  // p is j: receives −F_i and torque_j
-        f -= pairs_.force_i[k];
-        m += pairs_.torque_j[k];
-      } else {
-        f += pairs_.force_i[k];
-        m += pairs_.torque_i[k];
-      }
+    // In increasing partner id: first where p is j (receives −F_i and torque_j), then where
+    // p is i. Pairs not touching contribute exact zeros (out[k] = 0; f never is −0).
+    const std::uint32_t* inc = pairs_.inc.data();
+    const ContactForces* out = pairs_.out.data();
+    const std::uint32_t mid = pairs_.inc_mid[p], end = pairs_.inc_start[p + 1];
+    for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) {
+      const ContactForces& o = out[inc[e]];
+      f -= o.force_i;
+      m += o.torque_j;
+    }
+    for (std::uint32_t e = mid; e < end; ++e) {
+      const ContactForces& o = out[inc[e]];
+      f += o.force_i;
+      m += o.torque_i;
     }
     const std::uint32_t w0 = wall_contacts_.first[p];
     for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
       if (!wall_contacts_.active[q]) continue;
-      f += wall_contacts_.force[q];
-      m += wall_contacts_.torque[q];
+      f += wall_contacts_.out[q].force_i;
+      m += wall_contacts_.out[q].torque_i;
     }
     P_.force[p] = f + g * P_.mass[p];
     P_.torque[p] = m;

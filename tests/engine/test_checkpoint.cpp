@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <tuple>
+#include <vector>
 
 #include "assembly.hpp"
 #include "core/error.hpp"
@@ -54,6 +57,99 @@ TEST(Checkpoint, RestoredRunIsBitIdentical) {
   EXPECT_EQ(a.contact_count(), b.contact_count());
   EXPECT_NEAR(a.ledger().residual(), b.ledger().residual(), 1e-12 * a.ledger().supplied());
   EXPECT_NEAR(a.ledger().plastic(), b.ledger().plastic(), 1e-12 * a.ledger().plastic());
+}
+
+// Everything a measurement reads, keyed by ids (independent of the memory order).
+struct Measured {
+  std::vector<std::tuple<bool, ParticleId, ParticleId, int>> key;
+  std::vector<Vec3> normal, contact_point, force_i, F_s, M_r;
+  std::vector<double> overlap, F_n_elastic, M_t, sliding_ratio, rolling_ratio, twisting_ratio;
+  std::vector<int> flags;
+  std::vector<Vec3> particle_force, particle_torque;
+  std::vector<Vec3> wall_force;
+  std::vector<double> wall_stress;
+  bool operator==(const Measured&) const = default;
+};
+
+Measured measure(const Simulation& s) {
+  Measured m;
+  s.for_each_contact([&](const ContactView& c) {
+    m.key.emplace_back(c.is_wall, c.id_i, c.is_wall ? 0 : c.id_j, static_cast<int>(c.wall));
+    m.normal.push_back(c.normal);
+    m.contact_point.push_back(c.contact_point);
+    m.force_i.push_back(c.force_i);
+    m.F_s.push_back(c.F_s);
+    m.M_r.push_back(c.M_r);
+    m.overlap.push_back(c.overlap);
+    m.F_n_elastic.push_back(c.F_n_elastic);
+    m.M_t.push_back(c.M_t);
+    m.sliding_ratio.push_back(c.sliding_ratio);
+    m.rolling_ratio.push_back(c.rolling_ratio);
+    m.twisting_ratio.push_back(c.twisting_ratio);
+    m.flags.push_back(c.sliding | (c.rolling << 1) | (c.twisting << 2));
+  });
+  // for_each_contact follows the memory order: sort by key (the same set either way).
+  std::vector<std::size_t> order(m.key.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m.key[a] < m.key[b]; });
+  Measured sorted;
+  for (std::size_t k : order) {
+    sorted.key.push_back(m.key[k]);
+    sorted.normal.push_back(m.normal[k]);
+    sorted.contact_point.push_back(m.contact_point[k]);
+    sorted.force_i.push_back(m.force_i[k]);
+    sorted.F_s.push_back(m.F_s[k]);
+    sorted.M_r.push_back(m.M_r[k]);
+    sorted.overlap.push_back(m.overlap[k]);
+    sorted.F_n_elastic.push_back(m.F_n_elastic[k]);
+    sorted.M_t.push_back(m.M_t[k]);
+    sorted.sliding_ratio.push_back(m.sliding_ratio[k]);
+    sorted.rolling_ratio.push_back(m.rolling_ratio[k]);
+    sorted.twisting_ratio.push_back(m.twisting_ratio[k]);
+    sorted.flags.push_back(m.flags[k]);
+  }
+  const ParticleSet& p = s.particles();
+  sorted.particle_force.resize(p.size());
+  sorted.particle_torque.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    sorted.particle_force[p.id[i]] = p.force[i];
+    sorted.particle_torque[p.id[i]] = p.torque[i];
+  }
+  for (int w = 0; w < walls::kWallCount; ++w) {
+    sorted.wall_force.push_back(s.wall(static_cast<WallId>(w)).force);
+    if (s.wall(static_cast<WallId>(w)).enabled)
+      sorted.wall_stress.push_back(s.wall_stress(static_cast<WallId>(w)));
+  }
+  return sorted;
+}
+
+TEST(Checkpoint, MeasurementsRightAfterRestoreEqualTheUninterruptedRun) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "granlab_test_checkpoint_measure.bin").string();
+  Simulation a = make();
+  a.step(150);
+  const Measured before = measure(a);
+  a.save(path);
+  Simulation b = Simulation::restore(path);
+  std::filesystem::remove(path);
+  const Measured after = measure(b);
+  // The state is not trivial: contacts with forces, some at a limit, walls loaded.
+  ASSERT_GT(before.key.size(), 100u);
+  int any_flag = 0;
+  for (int f : before.flags) any_flag |= f;
+  EXPECT_NE(any_flag, 0);
+  for (std::size_t k = 0; k < before.force_i.size(); ++k) ASSERT_NE(before.force_i[k], Vec3{});
+  EXPECT_EQ(before.key, after.key);
+  EXPECT_EQ(before.force_i, after.force_i);
+  EXPECT_EQ(before.flags, after.flags);
+  EXPECT_EQ(before.particle_force, after.particle_force);
+  EXPECT_EQ(before.particle_torque, after.particle_torque);
+  EXPECT_EQ(before.wall_force, after.wall_force);
+  EXPECT_TRUE(before == after);  // every field, bit for bit
+  // And the next step agrees too.
+  a.step(1);
+  b.step(1);
+  EXPECT_TRUE(measure(a) == measure(b));
 }
 
 TEST(Checkpoint, RejectsAFileThatIsNotACheckpoint) {
