@@ -130,7 +130,7 @@ inline Vec3 onto_plane_keep_length(const Vec3& v, const Vec3& n) {
 //   minimal rotation   M v = v − (b·v)/(1 + c) (a + b)       (= c v + k×v + k (k·v)/(1 + c))
 //   then about b       S M v = cos φ v + sin φ b × v − (b·v) g,  g = (cos φ (a + b) − sin φ k)/(1 + c)
 // — no sqrt, one division, and one set-up (c, g, sin φ, cos φ) for both vectors.
-inline void carry_history(ContactState& s, const Vec3& n, double dspin) {
+[[gnu::always_inline]] inline void carry_history(ContactState& s, const Vec3& n, double dspin) {
   if (s.n == Vec3{}) {  // a new contact: nothing stored yet
     s.n = n;
     return;
@@ -162,7 +162,8 @@ inline void carry_history(ContactState& s, const Vec3& n, double dspin) {
 // c_n, c_s, c_r, c_t are all zero (then the result is the same bits as with true).
 // A contact that is not touching must be discarded by the caller.
 template <bool Energy, bool Dashpots>
-inline ContactResult evaluate_as(const ContactParams& p, ContactState& s, const ContactMotion& m) {
+[[gnu::always_inline]] inline ContactResult evaluate_as(const ContactParams& p, ContactState& s,
+                                                     const ContactMotion& m) {
   ContactResult r;
   Dissipation* d = Energy ? &r.dissipated : nullptr;
   double* const viscous = d ? &d->viscous : nullptr;
