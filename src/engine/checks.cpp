@@ -22,19 +22,12 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 }  // namespace
 
 void Simulation::check_blow_up_particles() const {
   const std::size_t n = P_.size();
-  const double dt = cfg_.dt, frac = cfg_.max_step_fraction;
-  // A particle is blown up when its state is not finite or it moves more than frac of its
-  // radius in one step (|v| Δt > frac r, or a surface speed |ω| r Δt > frac r).
-  auto bad = [&](std::size_t i) {
-    const double lim = frac * P_.radius[i] / dt;
-    return !finite(P_.x[i]) || !finite(P_.v[i]) || !finite(P_.w[i]) ||
-           norm2(P_.v[i]) > lim * lim || norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim;
-  };
+  const double frac = cfg_.max_step_fraction;
+  auto bad = [&](std::size_t i) { return particle_blown_up(i); };
   int any = 0;
 #pragma omp parallel for schedule(static) reduction(| : any) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) any |= bad(i) ? 1 : 0;

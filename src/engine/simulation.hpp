@@ -17,6 +17,7 @@
 // particle re-sorting, and across save/restore. See docs/engine.md.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -118,6 +119,7 @@ class Simulation {
   void update_neighbours();
   void evaluate_contacts(double dt_eval);
   void gather_forces();
+  void gather_damp_kick();  // gather_forces + apply_damping + integrate_second_half (ledger off)
   void apply_damping();
   void integrate_second_half();
   void measure();
@@ -130,6 +132,16 @@ class Simulation {
   template <bool Ledger> void evaluate_walls(double dt_eval);
   void sum_wall_forces();
   void check_blow_up_particles() const;   // checks.cpp
+  // Non-finite state, or moving more than max_step_fraction of its radius in one step
+  // (|v| Δt > frac r, or a surface speed |ω| r Δt > frac r).
+  bool particle_blown_up(std::size_t i) const {
+    const auto finite = [](const Vec3& a) {
+      return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+    };
+    const double lim = cfg_.max_step_fraction * P_.radius[i] / cfg_.dt;
+    return !finite(P_.x[i]) || !finite(P_.v[i]) || !finite(P_.w[i]) ||
+           norm2(P_.v[i]) > lim * lim || norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim;
+  }
   void report_overlap_blow_up() const;
   void check_time_step();
   void update_box_from_walls();

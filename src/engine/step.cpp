@@ -17,18 +17,85 @@ void Simulation::step_once() {
   move_walls();             // wall velocities (fixed / prescribed / servo), positions, box
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
   evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
-  gather_forces();          // per-particle sums in fixed id order; wall forces
-  apply_damping();          // local damping F_d, M_d (ledger: D_d, W_g)
-  integrate_second_half();  // v += a Δt/2
+  if (cfg_.ledger) {
+    gather_forces();          // per-particle sums in fixed id order; wall forces
+    apply_damping();          // local damping F_d, M_d (ledger: D_d, W_g)
+    integrate_second_half();  // v += a Δt/2
+  } else {
+    gather_damp_kick();       // the same three phases in one pass over the particles
+  }
   measure();                // boundary work; ledger energies and dissipation
 }
 
+// v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), and the blow-up test, in
+// one parallel pass (the arithmetic of integration::kick and integration::drift).
 void Simulation::integrate_first_half() {
-  const double h = 0.5 * cfg_.dt;
-  integration::kick(P_.v, P_.w, P_.force, P_.damping_force, P_.torque, P_.damping_torque,
-                    P_.inv_mass, P_.inv_inertia, h);
-  integration::drift(P_.x, P_.v, cfg_.dt, box_);
-  check_blow_up_particles();
+  const std::size_t n = P_.size();
+  const double h = 0.5 * cfg_.dt, dt = cfg_.dt;
+  const Box box = box_;
+  Vec3* x = P_.x.data();
+  Vec3* v = P_.v.data();
+  Vec3* w = P_.w.data();
+  const Vec3* F = P_.force.data();
+  const Vec3* Fd = P_.damping_force.data();
+  const Vec3* M = P_.torque.data();
+  const Vec3* Md = P_.damping_torque.data();
+  const double* im = P_.inv_mass.data();
+  const double* iI = P_.inv_inertia.data();
+  int any = 0;
+#pragma omp parallel for schedule(static) reduction(| : any) if (n >= parallel_min_items())
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (F[i] + Fd[i]) * (im[i] * h);
+    w[i] += (M[i] + Md[i]) * (iI[i] * h);
+    Vec3 p = x[i] + v[i] * dt;
+    for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
+    x[i] = p;
+    any |= particle_blown_up(i) ? 1 : 0;
+  }
+  if (any) check_blow_up_particles();  // finds the worst particle and throws
+}
+
+// gather_forces + apply_damping (ledger off) + integrate_second_half, per particle in one
+// parallel pass: the same arithmetic in the same order, one barrier instead of three.
+void Simulation::gather_damp_kick() {
+  const std::size_t n = P_.size();
+  const Vec3 g = cfg_.gravity;
+  const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt;
+  const std::uint32_t* inc = pairs_.inc.data();
+  const std::uint32_t* inc_start = pairs_.inc_start.data();
+  const std::uint32_t* inc_mid = pairs_.inc_mid.data();
+  const ContactForces* out = pairs_.out.data();
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+  for (std::size_t p = 0; p < n; ++p) {
+    Vec3 f, m;
+    const std::uint32_t mid = inc_mid[p], end = inc_start[p + 1];
+    for (std::uint32_t e = inc_start[p]; e < mid; ++e) {
+      const ContactForces& o = out[inc[e]];
+      f -= o.force_i;
+      m += o.torque_j;
+    }
+    for (std::uint32_t e = mid; e < end; ++e) {
+      const ContactForces& o = out[inc[e]];
+      f += o.force_i;
+      m += o.torque_i;
+    }
+    const std::uint32_t w0 = wall_contacts_.first[p];
+    for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
+      if (!wall_contacts_.active[q]) continue;
+      f += wall_contacts_.out[q].force_i;
+      m += wall_contacts_.out[q].torque_i;
+    }
+    const Vec3 force = f + g * P_.mass[p];
+    P_.force[p] = force;
+    P_.torque[p] = m;
+    const Vec3 fd = integration::local_damping(force, P_.v[p], alpha);
+    const Vec3 md = integration::local_damping(m, P_.w[p], alpha);
+    P_.damping_force[p] = fd;
+    P_.damping_torque[p] = md;
+    P_.v[p] += (force + fd) * (P_.inv_mass[p] * h);
+    P_.w[p] += (m + md) * (P_.inv_inertia[p] * h);
+  }
+  sum_wall_forces();
 }
 
 void Simulation::move_walls() {
