@@ -63,8 +63,12 @@ std::vector<double> nearest_values(const std::vector<double>& present,
 
 const RunInfo* representative(const RunList& candidates) {
   const RunInfo* best = nullptr;
-  auto key = [](const RunInfo* r) {
-    return std::make_tuple(r->standard_variant() ? 0 : 1, r->sample == "dense" ? 0 : 1,
+  std::vector<RunInfo> copies;
+  for (const RunInfo* r : candidates) copies.push_back(*r);
+  const double zc = common_zeta_c(copies);  // the standard runs' ζ_c, not a crushing variant's
+  auto key = [zc](const RunInfo* r) {
+    return std::make_tuple(r->standard_variant() ? 0 : 1, same_value(r->zeta_c, zc) ? 0 : 1,
+                           r->sample == "dense" ? 0 : 1,
                            std::abs(std::log(r->sigma3_Pa / 1e5)), std::abs(r->beta - 0.3),
                            r->name);
   };

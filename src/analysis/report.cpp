@@ -38,6 +38,7 @@ std::string write_report(const std::vector<RunInfo>& runs, const std::string& ru
         "| run | test | sample | β | ζ_c | variant | σ3 [kPa] | peak φ [°] | ε1 at peak | residual φ [°] |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : runs) {
+    if (!r.has_shear()) continue;  // a prepared sample (campaign) or a run stopped early
     try {
       const auto s = run_strength(r);
       md += fmt::format("| {} | {} | {} | {:g} | {:g} | {} | {:g} | {:.2f} | {:.4f} | {:.2f} |\n",

@@ -182,13 +182,16 @@ std::vector<TrendCheck> trend_checks(const std::vector<RunInfo>& runs) {
   }
   // Role of twisting
   {
-    std::map<std::string, double> peak;  // variant -> peak φ, the first CTC set that has "rolling only" etc.
+    // variant -> peak φ, in the first CTC set that has "rolling only" etc., at the common ζ_c
+    // (the variants are compared with the reference run of the same ζ_c, not a crushing run)
+    std::map<std::string, double> peak;
+    const double zc = common_zeta_c(runs);
     std::string where;
     for (const auto& r : runs)
       if (r.test == "ctc" && !r.standard_variant() && r.has_shear() && where.empty())
         where = fmt::format("{} b={:g} s3={:g}", r.sample, r.beta, r.sigma3_Pa);
     for (const auto& r : runs)
-      if (r.test == "ctc" && r.has_shear() &&
+      if (r.test == "ctc" && r.has_shear() && same_value(r.zeta_c, zc) &&
           fmt::format("{} b={:g} s3={:g}", r.sample, r.beta, r.sigma3_Pa) == where &&
           !peak.contains(variant_name(r)))
         peak[variant_name(r)] = run_strength(r).peak_phi_deg;
