@@ -18,9 +18,10 @@ def section(plt, d, fig_no):
         z = np.array(col(rr, "z_m")) * 1000
         r = np.array(col(rr, "r_m")) * 1000
         for j, (key, cmap, name) in enumerate((("layer", "tab10", "layer"),
-                                               ("displacement_m", "viridis", "|u| [mm]"))):
+                                               ("nonaffine_displacement_m", "viridis",
+                                                "non-affine |u| [mm]"))):
             ax = axes[2 * i + j]
-            vals = np.array(col(rr, key)) * (1000 if key == "displacement_m" else 1)
+            vals = np.array(col(rr, key)) * (1000 if key != "layer" else 1)
             pc = PatchCollection([Circle((a, b), c) for a, b, c in zip(x, z, r)], cmap=cmap,
                                  edgecolor="k", linewidth=0.2)
             pc.set_array(vals)

@@ -96,7 +96,8 @@ FigureData fig9(const std::vector<RunInfo>& runs, const std::string& dir) {
 // Vertical x–z sections through the sample centre (Figs. 10 and 13): one CTC and one PSC run.
 FigureData fig_section(int fig, const std::vector<RunInfo>& runs, const std::string& dir) {
   const std::string file = path_in(dir, fmt::format("fig{}_section.csv", fig));
-  CsvOut out(file, {"run", "test", "eps_1", "x_m", "z_m", "r_m", "layer", "displacement_m"});
+  CsvOut out(file,
+             {"run", "test", "eps_1", "x_m", "z_m", "r_m", "layer", "nonaffine_displacement_m"});
   std::string used;
   std::vector<std::string> files = {file};
   CsvOut band(path_in(dir, "fig13_band.csv"),
@@ -112,7 +113,8 @@ FigureData fig_section(int fig, const std::vector<RunInfo>& runs, const std::str
     const Snapshot& s = fig == 10 ? snaps.front() : snaps.back();
     const auto particles = read_particles(s.csv);
     const Extent ext = particle_extent(particles);
-    for (const auto& sc : vertical_section(particles, 0.5 * (ext.lo.y + ext.hi.y)))
+    // coloured by the non-affine displacement: the shear band is the jump between blocks
+    for (const auto& sc : vertical_section(non_affine(particles), 0.5 * (ext.lo.y + ext.hi.y)))
       out.row({cell(r->name), test, num(s.eps_1), num(sc.x_m), num(sc.z_m), num(sc.r_m),
                std::to_string(sc.layer), num(sc.displacement_m)});
     if (fig == 13) {

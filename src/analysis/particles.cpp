@@ -1,3 +1,4 @@
+#include <array>
 #include "analysis/particles.hpp"
 
 #include <fmt/format.h>
@@ -81,6 +82,63 @@ std::vector<SectionCircle> vertical_section(const std::vector<Particle>& particl
                    norm(p.u)});
   }
   return out;
+}
+
+namespace {
+// Solve the 4×4 system M a = r by Gaussian elimination with partial pivoting (M is the normal
+// matrix of the affine fit: symmetric, positive definite for particles spread in 3-D).
+bool solve4(std::array<std::array<double, 5>, 4> m, std::array<double, 4>& a) {
+  for (int c = 0; c < 4; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::abs(m[r][c]) > std::abs(m[p][c])) p = r;
+    if (m[p][c] == 0.0) return false;
+    std::swap(m[p], m[c]);
+    for (int r = c + 1; r < 4; ++r) {
+      const double f = m[r][c] / m[c][c];
+      for (int k = c; k < 5; ++k) m[r][k] -= f * m[c][k];
+    }
+  }
+  for (int c = 3; c >= 0; --c) {
+    double v = m[c][4];
+    for (int k = c + 1; k < 4; ++k) v -= m[c][k] * a[k];
+    a[c] = v / m[c][c];
+  }
+  return true;
+}
+}  // namespace
+
+std::vector<Particle> non_affine(std::vector<Particle> particles) {
+  if (particles.size() < 4) return particles;
+  // Centre the coordinates for conditioning; basis (x', y', z', 1).
+  Vec3 c;
+  for (const auto& p : particles) c += p.x;
+  c /= static_cast<double>(particles.size());
+  std::array<std::array<double, 4>, 4> ata{};
+  std::array<std::array<double, 4>, 3> atu{};
+  for (const auto& p : particles) {
+    const Vec3 d = p.x - c;
+    const double b[4] = {d.x, d.y, d.z, 1.0};
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) ata[i][j] += b[i] * b[j];
+      for (int k = 0; k < 3; ++k) atu[k][i] += b[i] * p.u[k];
+    }
+  }
+  std::array<std::array<double, 4>, 3> coef{};  // per displacement component
+  for (int k = 0; k < 3; ++k) {
+    std::array<std::array<double, 5>, 4> m{};
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) m[i][j] = ata[i][j];
+      m[i][4] = atu[k][i];
+    }
+    if (!solve4(m, coef[k])) return particles;  // degenerate (planar) set: leave u as it is
+  }
+  for (auto& p : particles) {
+    const Vec3 d = p.x - c;
+    for (int k = 0; k < 3; ++k)
+      p.u[k] -= coef[k][0] * d.x + coef[k][1] * d.y + coef[k][2] * d.z + coef[k][3];
+  }
+  return particles;
 }
 
 }  // namespace granlab::analysis

@@ -36,6 +36,11 @@ struct Extent {
 };
 Extent particle_extent(const std::vector<Particle>& particles);
 
+// The particles with their displacements made non-affine: u − (A x + b), with the affine field
+// (A, b) the least-squares fit of u over all particles. A uniform deformation (CTC) leaves
+// little; a shear band (PSC) shows as the jump between two blocks (Fig. 13).
+std::vector<Particle> non_affine(std::vector<Particle> particles);
+
 // Circles cut by the plane y = y_plane_m from the spheres it crosses (Figs. 10, 13).
 struct SectionCircle {
   long id = 0;
