@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/run_granlab.hpp"
+#include "support/tiny_lab.hpp"
 
 namespace fs = std::filesystem;
 using granlab::testing::read_file;
@@ -17,28 +18,11 @@ using granlab::testing::write_file;
 
 namespace {
 
-// 300 spheres, 3 custom layers, 0.5 % strain: about 10 s for preparation and 1 s per run.
-const char* tiny_test = R"(title = "tiny campaign test"
-seed = 3
-[assembly]
-n_particles = 300
-box_x = 1.0e-3
-box_y = 1.0e-3
-[preparation]
-sample = "custom"
-void_ratios = [1.0, 0.95, 0.9]
-compaction_strain_rate = 1e-2
-equilibrium_max_steps = 20000
-[isotropic]
-max_steps = 100000
-[shear]
-strain_rate = 5e-4
-final_strain = 0.005
-[output]
-snapshots = false
-snapshot_strains = []
-figures = false
-)";
+// The tiny lab test at 0.5 % strain: about 10 s for preparation and 1 s per run.
+const std::string tiny_test =
+    "title = \"tiny campaign test\"\n" +
+    granlab::testing::tiny_lab_config("ctc", "0.005",
+                                      "snapshots = false\nsnapshot_strains = []\nfigures = false\n");
 
 std::string campaign_text(double final_strain) {
   return "[campaign]\nname = \"tiny\"\njobs = 2\n"

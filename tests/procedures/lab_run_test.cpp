@@ -14,6 +14,7 @@
 #include "procedures/lab_config.hpp"
 #include "procedures/lab_run.hpp"
 #include "support/run_granlab.hpp"
+#include "support/tiny_lab.hpp"
 
 using namespace granlab;
 using namespace granlab::procedures;
@@ -21,33 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// 300 spheres in three layers in a 1 mm x 1 mm box; a short CTC to 1 % strain.
-const char* kSmallTest = R"(seed = 3
-[assembly]
-n_particles = 300
-box_x = 1.0e-3
-box_y = 1.0e-3
-[preparation]
-sample = "custom"
-void_ratios = [1.0, 0.95, 0.9]
-compaction_strain_rate = 1e-2
-equilibrium_max_steps = 20000
-[isotropic]
-max_steps = 100000
-[shear]
-test = "%TEST%"
-strain_rate = 5e-4
-final_strain = 0.01
-[output]
-snapshot_strains = [0.0, 0.01]
-history_strain_interval = 0.001
-figures = false
-)";
-
+// The tiny lab test; a short CTC (or PSC) to 1 % strain with two snapshots.
 LabConfig small_config(const std::string& test) {
-  std::string text = kSmallTest;
-  text.replace(text.find("%TEST%"), 6, test);
-  return read_lab_config_text(text, "small.toml");
+  return read_lab_config_text(
+      granlab::testing::tiny_lab_config(
+          test, "0.01",
+          "snapshot_strains = [0.0, 0.01]\nhistory_strain_interval = 0.001\nfigures = false\n"),
+      "small.toml");
 }
 
 struct History {
