@@ -119,6 +119,7 @@ class Simulation {
   void update_neighbours();
   void evaluate_contacts(double dt_eval);
   void gather_forces();
+  void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const;  // step.cpp
   void gather_damp_kick();  // gather_forces + apply_damping + integrate_second_half (ledger off)
   void apply_damping();
   void integrate_second_half();

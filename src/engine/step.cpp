@@ -55,36 +55,42 @@ void Simulation::integrate_first_half() {
   if (any) check_blow_up_particles();  // finds the worst particle and throws
 }
 
+// The contact force and moment on particle p, in the fixed order that makes results
+// independent of the thread count: its pairs in increasing partner id — first where p is j
+// (receives −F_i and torque_j), then where p is i — then its walls. Pairs not touching
+// contribute exact zeros (out[k] = 0; f never is −0).
+inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const {
+  const std::uint32_t* inc = pairs_.inc.data();
+  const ContactForces* out = pairs_.out.data();
+  const std::uint32_t mid = pairs_.inc_mid[p], end = pairs_.inc_start[p + 1];
+  for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) {
+    const ContactForces& o = out[inc[e]];
+    f -= o.force_i;
+    m += o.torque_j;
+  }
+  for (std::uint32_t e = mid; e < end; ++e) {
+    const ContactForces& o = out[inc[e]];
+    f += o.force_i;
+    m += o.torque_i;
+  }
+  const std::uint32_t w0 = wall_contacts_.first[p];
+  for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
+    if (!wall_contacts_.active[q]) continue;
+    f += wall_contacts_.out[q].force_i;
+    m += wall_contacts_.out[q].torque_i;
+  }
+}
+
 // gather_forces + apply_damping (ledger off) + integrate_second_half, per particle in one
 // parallel pass: the same arithmetic in the same order, one barrier instead of three.
 void Simulation::gather_damp_kick() {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
   const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt;
-  const std::uint32_t* inc = pairs_.inc.data();
-  const std::uint32_t* inc_start = pairs_.inc_start.data();
-  const std::uint32_t* inc_mid = pairs_.inc_mid.data();
-  const ContactForces* out = pairs_.out.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 f, m;
-    const std::uint32_t mid = inc_mid[p], end = inc_start[p + 1];
-    for (std::uint32_t e = inc_start[p]; e < mid; ++e) {
-      const ContactForces& o = out[inc[e]];
-      f -= o.force_i;
-      m += o.torque_j;
-    }
-    for (std::uint32_t e = mid; e < end; ++e) {
-      const ContactForces& o = out[inc[e]];
-      f += o.force_i;
-      m += o.torque_i;
-    }
-    const std::uint32_t w0 = wall_contacts_.first[p];
-    for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
-      if (!wall_contacts_.active[q]) continue;
-      f += wall_contacts_.out[q].force_i;
-      m += wall_contacts_.out[q].torque_i;
-    }
+    sum_contact_forces(p, f, m);
     const Vec3 force = f + g * P_.mass[p];
     P_.force[p] = force;
     P_.torque[p] = m;
@@ -145,27 +151,7 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 f, m;
-    // In increasing partner id: first where p is j (receives −F_i and torque_j), then where
-    // p is i. Pairs not touching contribute exact zeros (out[k] = 0; f never is −0).
-    const std::uint32_t* inc = pairs_.inc.data();
-    const ContactForces* out = pairs_.out.data();
-    const std::uint32_t mid = pairs_.inc_mid[p], end = pairs_.inc_start[p + 1];
-    for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) {
-      const ContactForces& o = out[inc[e]];
-      f -= o.force_i;
-      m += o.torque_j;
-    }
-    for (std::uint32_t e = mid; e < end; ++e) {
-      const ContactForces& o = out[inc[e]];
-      f += o.force_i;
-      m += o.torque_i;
-    }
-    const std::uint32_t w0 = wall_contacts_.first[p];
-    for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
-      if (!wall_contacts_.active[q]) continue;
-      f += wall_contacts_.out[q].force_i;
-      m += wall_contacts_.out[q].torque_i;
-    }
+    sum_contact_forces(p, f, m);
     P_.force[p] = f + g * P_.mass[p];
     P_.torque[p] = m;
   }
