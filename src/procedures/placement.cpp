@@ -8,18 +8,13 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "procedures/uniform_random.hpp"
 
 namespace granlab::procedures {
 
 namespace {
 
-std::string g(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 // A uniform cell grid over a box; each cell holds a singly linked list of sphere ids.
 class CellGrid {
@@ -94,8 +89,8 @@ std::vector<Vec3> place_spheres(std::span<const double> radii_m, const Region& r
   }
   for (int k = 0; k < 3; ++k) {
     if (!(region.hi[k] > region.lo[k])) {
-      throw Error("placement: region hi[" + std::to_string(k) + "] = " + g(region.hi[k]) +
-                  " m must exceed lo = " + g(region.lo[k]) + " m");
+      throw Error("placement: region hi[" + std::to_string(k) + "] = " + format_g(region.hi[k]) +
+                  " m must exceed lo = " + format_g(region.lo[k]) + " m");
     }
   }
   const double min_extent = std::min({region.hi.x - region.lo.x, region.hi.y - region.lo.y,
@@ -104,12 +99,12 @@ std::vector<Vec3> place_spheres(std::span<const double> radii_m, const Region& r
   for (std::size_t k = 0; k < radii_m.size(); ++k) {
     const double r = radii_m[k];
     if (!(r > 0.0) || !std::isfinite(r)) {
-      throw Error("placement: radius of sphere " + std::to_string(k) + " = " + g(r) +
+      throw Error("placement: radius of sphere " + std::to_string(k) + " = " + format_g(r) +
                   " m, must be finite and > 0");
     }
     if (2.0 * r > min_extent) {
-      throw Error("placement: sphere " + std::to_string(k) + " (diameter " + g(2.0 * r) +
-                  " m) does not fit in the region (smallest side " + g(min_extent) + " m)");
+      throw Error("placement: sphere " + std::to_string(k) + " (diameter " + format_g(2.0 * r) +
+                  " m) does not fit in the region (smallest side " + format_g(min_extent) + " m)");
     }
     r_new_max = std::max(r_new_max, r);
   }
@@ -127,7 +122,7 @@ std::vector<Vec3> place_spheres(std::span<const double> radii_m, const Region& r
   for (std::size_t k = 0; k < existing_positions.size(); ++k) {
     if (!(existing_radii_m[k] > 0.0)) {
       throw Error("placement: radius of existing sphere " + std::to_string(k) + " = " +
-                  g(existing_radii_m[k]) + " m, must be > 0");
+                  format_g(existing_radii_m[k]) + " m, must be > 0");
     }
     if (near_region(existing_positions[k], existing_radii_m[k])) {
       relevant.push_back(k);
@@ -185,11 +180,11 @@ std::vector<Vec3> place_spheres(std::span<const double> radii_m, const Region& r
       }
     }
     if (!placed) {
-      throw Error("placement: could not place sphere " + std::to_string(k) + " (radius " + g(r) +
+      throw Error("placement: could not place sphere " + std::to_string(k) + " (radius " + format_g(r) +
                   " m, number " + std::to_string(n + 1) + " of " + std::to_string(radii_m.size()) +
                   " in placement order, largest first) after " + std::to_string(options.max_attempts_per_sphere) +
                   " attempts; the new spheres had reached solid fraction " +
-                  g(placed_volume_m3 / region.volume_m3()) +
+                  format_g(placed_volume_m3 / region.volume_m3()) +
                   " of the region (random placement jams near 0.38): enlarge the region");
     }
   }

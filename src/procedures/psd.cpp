@@ -7,17 +7,12 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 
 namespace granlab::procedures {
 
 namespace {
 
-std::string g(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 [[noreturn]] void row_error(std::size_t row, const std::string& what) {
   throw Error("psd table row " + std::to_string(row + 1) + ": " + what);
@@ -29,10 +24,10 @@ Psd::Psd() = default;
 
 Psd Psd::uniform_by_number(double d_min_m, double d_max_m) {
   if (!(d_min_m > 0.0) || !std::isfinite(d_min_m)) {
-    throw Error("psd d_min = " + g(d_min_m) + " m: must be a finite diameter > 0");
+    throw Error("psd d_min = " + format_g(d_min_m) + " m: must be a finite diameter > 0");
   }
   if (!(d_max_m >= d_min_m) || !std::isfinite(d_max_m)) {
-    throw Error("psd d_max = " + g(d_max_m) + " m: must be finite and >= d_min = " + g(d_min_m) +
+    throw Error("psd d_max = " + format_g(d_max_m) + " m: must be finite and >= d_min = " + format_g(d_min_m) +
                 " m");
   }
   Psd psd;
@@ -49,28 +44,28 @@ Psd Psd::from_table(std::vector<PsdRow> rows) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const PsdRow& r = rows[k];
     if (!(r.diameter_m > 0.0) || !std::isfinite(r.diameter_m)) {
-      row_error(k, "diameter " + g(r.diameter_m) + " m must be finite and > 0");
+      row_error(k, "diameter " + format_g(r.diameter_m) + " m must be finite and > 0");
     }
     if (!(r.percent_finer >= 0.0 && r.percent_finer <= 100.0)) {
-      row_error(k, "% finer " + g(r.percent_finer) + " is outside 0–100");
+      row_error(k, "% finer " + format_g(r.percent_finer) + " is outside 0–100");
     }
     if (k > 0) {
       if (!(r.diameter_m > rows[k - 1].diameter_m)) {
-        row_error(k, "diameter " + g(r.diameter_m) + " m must be larger than the previous row's " +
-                         g(rows[k - 1].diameter_m) + " m (diameters strictly increasing)");
+        row_error(k, "diameter " + format_g(r.diameter_m) + " m must be larger than the previous row's " +
+                         format_g(rows[k - 1].diameter_m) + " m (diameters strictly increasing)");
       }
       if (r.percent_finer < rows[k - 1].percent_finer) {
-        row_error(k, "% finer " + g(r.percent_finer) + " is below the previous row's " +
-                         g(rows[k - 1].percent_finer) + " (% finer must not decrease)");
+        row_error(k, "% finer " + format_g(r.percent_finer) + " is below the previous row's " +
+                         format_g(rows[k - 1].percent_finer) + " (% finer must not decrease)");
       }
     }
   }
   if (rows.front().percent_finer != 0.0) {
-    row_error(0, "% finer " + g(rows.front().percent_finer) +
+    row_error(0, "% finer " + format_g(rows.front().percent_finer) +
                      " must be 0 (the first row is the smallest diameter of the set)");
   }
   if (rows.back().percent_finer != 100.0) {
-    row_error(rows.size() - 1, "% finer " + g(rows.back().percent_finer) +
+    row_error(rows.size() - 1, "% finer " + format_g(rows.back().percent_finer) +
                                    " must be 100 (the last row is the largest diameter)");
   }
 
@@ -119,7 +114,7 @@ std::vector<double> generate_diameters(const Psd& psd, std::size_t count, std::u
 double mass_quantile_diameter(std::span<const double> diameters_m, double percent) {
   if (diameters_m.empty()) throw Error("gradation: the particle set is empty");
   if (!(percent > 0.0 && percent <= 100.0)) {
-    throw Error("gradation: percentile " + g(percent) + " is outside (0, 100]");
+    throw Error("gradation: percentile " + format_g(percent) + " is outside (0, 100]");
   }
   std::vector<double> d(diameters_m.begin(), diameters_m.end());
   std::sort(d.begin(), d.end());
