@@ -21,6 +21,13 @@ struct Dissipation {
   double plastic_t = 0.0;  // twisting at the twisting limit
   double viscous = 0.0;    // all four dashpots (normal + tangential + rolling + twisting)
 };
+inline Dissipation& operator+=(Dissipation& a, const Dissipation& b) {
+  a.plastic_s += b.plastic_s;
+  a.plastic_r += b.plastic_r;
+  a.plastic_t += b.plastic_t;
+  a.viscous += b.viscous;
+  return a;
+}
 
 // What one evaluation of a contact gives. Forces and moments are those on body i; body j
 // receives −force_i and −(M_r + M_t n), plus its own lever-arm torque.

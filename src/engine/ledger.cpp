@@ -19,17 +19,6 @@ struct ElasticSum {
   }
 };
 
-struct DissipationSum {
-  contact::Dissipation d;
-  DissipationSum& operator+=(const DissipationSum& o) {
-    d.plastic_s += o.d.plastic_s;
-    d.plastic_r += o.d.plastic_r;
-    d.plastic_t += o.d.plastic_t;
-    d.viscous += o.d.viscous;
-    return *this;
-  }
-};
-
 struct KineticSum {
   double translation = 0.0, rotation = 0.0;
   KineticSum& operator+=(const KineticSum& o) {
@@ -78,20 +67,20 @@ void Simulation::compute_ledger_state() {
 }
 
 void Simulation::accumulate_dissipation() {
-  const DissipationSum pairs = block_sum<DissipationSum>(pairs_.size(), [&](std::size_t k) {
-    return pairs_.active[k] ? DissipationSum{pairs_.dissipation[k]} : DissipationSum{};
+  using contact::Dissipation;
+  const Dissipation pairs = block_sum<Dissipation>(pairs_.size(), [&](std::size_t k) {
+    return pairs_.active[k] ? pairs_.dissipation[k] : Dissipation{};
   });
-  const DissipationSum wall = block_sum<DissipationSum>(wall_contacts_.size(), [&](std::size_t k) {
-    return wall_contacts_.active[k] ? DissipationSum{wall_contacts_.dissipation[k]}
-                                    : DissipationSum{};
+  const Dissipation wall = block_sum<Dissipation>(wall_contacts_.size(), [&](std::size_t k) {
+    return wall_contacts_.active[k] ? wall_contacts_.dissipation[k] : Dissipation{};
   });
-  DissipationSum s = pairs;
+  Dissipation s = pairs;
   s += wall;
-  ledger_.plastic_sliding += s.d.plastic_s;
-  ledger_.plastic_rolling += s.d.plastic_r;
-  ledger_.plastic_twisting += s.d.plastic_t;
-  ledger_.viscous += s.d.viscous;
-  ledger_.wall_plastic += wall.d.plastic_s + wall.d.plastic_r + wall.d.plastic_t;
+  ledger_.plastic_sliding += s.plastic_s;
+  ledger_.plastic_rolling += s.plastic_r;
+  ledger_.plastic_twisting += s.plastic_t;
+  ledger_.viscous += s.viscous;
+  ledger_.wall_plastic += wall.plastic_s + wall.plastic_r + wall.plastic_t;
 }
 
 void Simulation::reset_ledger() {

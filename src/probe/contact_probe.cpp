@@ -20,13 +20,6 @@ contact::ContactParams ProbeSetup::params() const {
 
 namespace {
 
-void accumulate(contact::Dissipation& total, const contact::Dissipation& step) {
-  total.plastic_s += step.plastic_s;
-  total.plastic_r += step.plastic_r;
-  total.plastic_t += step.plastic_t;
-  total.viscous += step.viscous;
-}
-
 // One recorded step: evaluates the law when touching, discards the history when open.
 class ProbeRecorder {
  public:
@@ -38,7 +31,7 @@ class ProbeRecorder {
     row.u_n = u_n;
     if (motion) {
       row.result = contact::evaluate(params_, state_, *motion);
-      accumulate(dissipated_, row.result.dissipated);
+      dissipated_ += row.result.dissipated;
       row.elastic = contact::elastic_energy(params_, state_, motion->u_n);
     } else {
       state_ = contact::ContactState{};  // the contact opened: its history is discarded
