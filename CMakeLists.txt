@@ -16,7 +16,7 @@ endif()
 option(GRANLAB_WERROR "Treat warnings as errors" ON)
 option(GRANLAB_TESTS "Build the test suite" ON)
 option(GRANLAB_BENCHMARKS "Build the micro-benchmarks (Google Benchmark)" OFF)
-option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: AVX packs of four contacts in the force loop)" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)

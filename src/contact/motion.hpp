@@ -6,28 +6,34 @@
 #include <cmath>
 #include <optional>
 
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
 namespace granlab::contact {
 
-struct ContactMotion {
-  Vec3 n;               // unit normal, from j to i
-  double u_n = 0.0;     // overlap at the end of the step [m] (> 0 in contact)
-  double du_n = 0.0;    // overlap increment over the step [m] (> 0 = approach)
-  Vec3 du_s;            // tangential displacement increment of i rel. j at the contact [m]
-  Vec3 dtheta;          // relative rotation increment (ω_i − ω_j) Δt [rad] (Eq. 33)
-  double dspin = 0.0;   // mean spin about n over the step, ½(ω_i + ω_j)·n Δt [rad] (§5)
-  double arm_i = 0.0;   // branch length centre of i → contact point [m]
-  double arm_j = 0.0;   // branch length centre of j → contact point [m] (0 for a wall)
-  double dt = 0.0;      // time step [s]
+// S: double for one contact, or a pack of lanes (core/lanes.hpp) for several at once.
+template <class S>
+struct BasicContactMotion {
+  VecOf<S> n;           // unit normal, from j to i
+  S u_n{0.0};           // overlap at the end of the step [m] (> 0 in contact)
+  S du_n{0.0};          // overlap increment over the step [m] (> 0 = approach)
+  VecOf<S> du_s;        // tangential displacement increment of i rel. j at the contact [m]
+  VecOf<S> dtheta;      // relative rotation increment (ω_i − ω_j) Δt [rad] (Eq. 33)
+  S dspin{0.0};         // mean spin about n over the step, ½(ω_i + ω_j)·n Δt [rad] (§5)
+  S arm_i{0.0};         // branch length centre of i → contact point [m]
+  S arm_j{0.0};         // branch length centre of j → contact point [m] (0 for a wall)
+  S dt{0.0};            // time step [s]
 };
+using ContactMotion = BasicContactMotion<double>;
 
 namespace detail {
 
 // Increments from the relative velocity v_c of i's contact point with respect to j's
 // (Eq. 32) and the relative angular velocity (Eq. 33).
-inline void fill_increments(ContactMotion& m, const Vec3& v_c, const Vec3& w_rel, double spin_mean) {
-  const double vn = dot(v_c, m.n);        // < 0 = approach
+template <class S>
+[[gnu::always_inline]] inline void fill_increments(BasicContactMotion<S>& m, const VecOf<S>& v_c, const VecOf<S>& w_rel,
+                            S spin_mean) {
+  const S vn = dot(v_c, m.n);        // < 0 = approach
   m.du_n = -vn * m.dt;                    // overlap growth
   m.du_s = (v_c - vn * m.n) * m.dt;       // Eq. 32b: Δu_s = u̇_s Δt
   m.dtheta = w_rel * m.dt;                // Eq. 33: Δθ = (ω_i − ω_j) Δt
@@ -38,21 +44,24 @@ inline void fill_increments(ContactMotion& m, const Vec3& v_c, const Vec3& w_rel
 
 // Sphere i and sphere j that are known to overlap: dist2 = |d_ij|² < (r_i + r_j)², d_ij =
 // x_i − x_j (minimum image). For callers that have already made the cheap overlap test
-// (the engine's force loop); sphere_sphere_motion below is the checked form.
-inline ContactMotion sphere_sphere_motion_touching(const Vec3& d_ij, double dist2, const Vec3& v_i,
-                                                   const Vec3& w_i, double r_i, const Vec3& v_j,
-                                                   const Vec3& w_j, double r_j, double dt) {
+// (the engine's force loop); sphere_sphere_motion below is the checked form. S: one contact
+// (double) or a pack of lanes.
+template <class S>
+[[gnu::always_inline]] inline BasicContactMotion<S> sphere_sphere_motion_touching(const VecOf<S>& d_ij, S dist2,
+                                                           const VecOf<S>& v_i, const VecOf<S>& w_i,
+                                                           S r_i, const VecOf<S>& v_j,
+                                                           const VecOf<S>& w_j, S r_j, S dt) {
   // sqrt and division side by side (not one after the other): 1/|d| = |d| · (1/|d|²).
-  const double dist = std::sqrt(dist2);
-  const double inv_dist2 = 1.0 / dist2;
-  ContactMotion m;
+  const S dist = lane_sqrt(dist2);
+  const S inv_dist2 = 1.0 / dist2;
+  BasicContactMotion<S> m;
   m.n = d_ij * (dist * inv_dist2);  // from j to i
   m.u_n = (r_i + r_j) - dist;
   m.arm_i = r_i - 0.5 * m.u_n;  // r'_i
   m.arm_j = r_j - 0.5 * m.u_n;  // r'_j
   m.dt = dt;
   // Eq. 32: v_c = v_i − v_j + r'_i n × ω_i + r'_j n × ω_j
-  const Vec3 v_c = v_i - v_j + cross(m.n, w_i * m.arm_i + w_j * m.arm_j);
+  const VecOf<S> v_c = v_i - v_j + cross(m.n, w_i * m.arm_i + w_j * m.arm_j);
   detail::fill_increments(m, v_c, w_i - w_j, 0.5 * dot(w_i + w_j, m.n));
   return m;
 }
