@@ -3,6 +3,7 @@
 // image, positions wrapped into [lo, hi)) or bounded by walls (lo/hi then follow the walls).
 
 #include <array>
+#include <limits>
 
 #include "core/vec3.hpp"
 
@@ -41,6 +42,26 @@ struct Box {
       x += L;
     }
     return x;
+  }
+};
+
+// Box::minimum_image for many separations (force loops): the lengths and half-lengths hoisted
+// and the choice made without branches — the same result, bit for bit (a non-periodic axis
+// has half-length +∞, so nothing moves).
+struct MinimumImage {
+  Vec3 L, half;
+  explicit MinimumImage(const Box& b) {
+    for (int a = 0; a < 3; ++a) {
+      L[a] = b.length(a);
+      half[a] = b.periodic[a] ? 0.5 * b.length(a) : std::numeric_limits<double>::infinity();
+    }
+  }
+  static double one(double d, double L, double half) {
+    const double up = d - L, down = d + L;
+    return d > half ? up : (d < -half ? down : d);
+  }
+  Vec3 operator()(const Vec3& d) const {
+    return {one(d.x, L.x, half.x), one(d.y, L.y, half.y), one(d.z, L.z, half.z)};
   }
 };
 

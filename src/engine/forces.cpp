@@ -58,7 +58,7 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
   ContactForces* const out = a.out;
 
   contact::Dissipation* const diss = a.diss;
-  const Box box = a.box;
+  const MinimumImage minimum_image(a.box);
   const double dt = a.dt, frac = a.max_overlap_fraction;
 
   // One touching contact, through the one-contact law (contact-model.md §3–5).
@@ -97,37 +97,47 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
     return any_lane(m.u_n > frac * select(rj < ri, rj, ri));  // as std::min(r_i, r_j)
   };
 
-  // Touching candidates are collected (branch-free: every candidate is written to the next
-  // free slot, which advances only when it touches — about half do, at random) and evaluated
-  // in packs of four once kBatch have gathered; what is left at the end goes in packs of four,
-  // then one by one. With an AVX build only: without 256-bit registers a pack costs more than
-  // four contacts one at a time, so every contact goes through the one-contact law.
+  // Touching candidates are collected into a buffer (branch-free: every candidate is written
+  // to the next free slot, which advances only when it touches — most do, at random) and
+  // evaluated in packs of four whenever kBatch have gathered (the < 4 left over move to the
+  // front); at the end, packs of four and then one by one. With an AVX build only: without
+  // 256-bit registers a pack costs more than four contacts one at a time, so every contact
+  // then goes through the one-contact law, and the gap test runs one candidate at a time.
 #if defined(__AVX__)
   constexpr int kBatch = 32;
 #else
   constexpr int kBatch = 1;
 #endif
   bool bad = false;
-  std::uint32_t kb[kBatch];
-  double dx[kBatch], dy[kBatch], dz[kBatch], dist2b[kBatch];
+  std::uint32_t kb[kBatch + 4];
+  double dx[kBatch + 4], dy[kBatch + 4], dz[kBatch + 4], dist2b[kBatch + 4];
   int filled = 0;
-  auto flush = [&](int count) {
+  // Evaluate the buffered contacts: all of them (at the end, or without packs) or whole packs.
+  auto flush = [&](bool all) {
     int l = 0;
     if constexpr (kBatch >= 4)
-      for (; l + 4 <= count; l += 4) bad = four(kb + l, dx + l, dy + l, dz + l, dist2b + l) || bad;
-    for (; l < count; ++l) bad = one(kb[l], {dx[l], dy[l], dz[l]}, dist2b[l]) || bad;
+      for (; l + 4 <= filled; l += 4) bad = four(kb + l, dx + l, dy + l, dz + l, dist2b + l) || bad;
+    if (all || kBatch < 4) {
+      for (; l < filled; ++l) bad = one(kb[l], {dx[l], dy[l], dz[l]}, dist2b[l]) || bad;
+      filled = 0;
+      return;
+    }
+    for (int m = 0; l < filled; ++l, ++m) {
+      kb[m] = kb[l];
+      dx[m] = dx[l];
+      dy[m] = dy[l];
+      dz[m] = dz[l];
+      dist2b[m] = dist2b[l];
+    }
+    filled %= 4;
   };
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::uint32_t i = ti[k], j = tj[k];
-    const Vec3 d = box.minimum_image(x[i] - x[j]);  // from j to i
-    // Not touching (cheap test first, no sqrt): a contact that opened loses its history.
-    const double reach = r[i] + r[j];
-    const double dist2 = norm2(d);
-    const bool touching = dist2 < reach * reach;
+  // Candidate k with separation d (from j to i) and |d|²: buffered if touching; a contact that
+  // opened loses its history, a new one gets its parameters (once) and a zero history.
+  auto candidate = [&](std::size_t k, double d_x, double d_y, double d_z, double dist2, bool touching) {
     kb[filled] = static_cast<std::uint32_t>(k);
-    dx[filled] = d.x;
-    dy[filled] = d.y;
-    dz[filled] = d.z;
+    dx[filled] = d_x;
+    dy[filled] = d_y;
+    dz[filled] = d_z;
     dist2b[filled] = dist2;
     if (touching != static_cast<bool>(active[k])) {  // opened or closed this step (rare)
       if (!touching) {
@@ -135,19 +145,48 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
         flags[k] = 0;
         state[k] = {};
         out[k] = {};  // the per-particle sums add it unconditionally
-      } else {  // a new contact: parameters once, history from zero
-        params[k] = contact::sphere_sphere_params(a.model, r[i], r[j]);
+      } else {
+        params[k] = contact::sphere_sphere_params(a.model, r[ti[k]], r[tj[k]]);
         state[k] = {};
         active[k] = 1;
       }
     }
-    filled += touching ? 1 : 0;
-    if (filled == kBatch) {
-      flush(filled);
-      filled = 0;
+    if constexpr (kBatch > 1) {  // its pack comes up to kBatch contacts later: fetch j now
+      __builtin_prefetch(&v[tj[k]]);
+      __builtin_prefetch(&w[tj[k]]);
     }
+    filled += touching ? 1 : 0;
+  };
+
+  std::size_t k = begin;
+#if defined(__AVX__)
+  // The gap test four candidates at a time (the same operations as one at a time).
+  const Vec3x4 L{Pack4(minimum_image.L.x), Pack4(minimum_image.L.y), Pack4(minimum_image.L.z)};
+  const Vec3x4 H{Pack4(minimum_image.half.x), Pack4(minimum_image.half.y),
+                 Pack4(minimum_image.half.z)};
+  auto image = [](const Pack4& d, const Pack4& L_a, const Pack4& h) {  // MinimumImage::one
+    return select(d > h, d - L_a, select(d < -h, d + L_a, d));
+  };
+  for (; k + 4 <= end; k += 4) {
+    const Vec3x4 s = gather4(x, ti + k) - gather4(x, tj + k);
+    const Vec3x4 d{image(s.x, L.x, H.x), image(s.y, L.y, H.y), image(s.z, L.z, H.z)};
+    const Pack4 reach = gather4(r, ti + k) + gather4(r, tj + k);
+    const Pack4 dist2 = norm2(d);
+    const Mask4 touching = dist2 < reach * reach;
+    for (int l = 0; l < 4; ++l)
+      candidate(k + l, d.x[l], d.y[l], d.z[l], dist2[l], touching[l]);
+    if (filled >= kBatch) flush(false);
   }
-  flush(filled);
+#endif
+  for (; k < end; ++k) {
+    const std::uint32_t i = ti[k], j = tj[k];
+    const Vec3 d = minimum_image(x[i] - x[j]);  // from j to i
+    const double reach = r[i] + r[j];
+    const double dist2 = norm2(d);  // the cheap test first, no sqrt
+    candidate(k, d.x, d.y, d.z, dist2, dist2 < reach * reach);
+    if (filled >= kBatch) flush(false);
+  }
+  flush(true);
   return bad;
 }
 
