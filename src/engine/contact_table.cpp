@@ -23,7 +23,7 @@ void adopt_history(Table& t, const std::vector<std::pair<std::uint64_t, std::uin
     if (h < history.size() && history[h].a == key.first && history[h].b == key.second) {
       t.active[k] = 1;
       t.flags[k] = history[h].flags;
-      t.params[k] = history[h].params;
+      t.set_params(k, history[h].params);
       t.state[k] = history[h].state;
       t.out[k] = history[h].forces;
     }
@@ -58,6 +58,7 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   active.assign(n, 0);
   flags.assign(n, 0);
   params.assign(n, {});
+  hot.assign(n, {});
   state.assign(n, {});
   out.assign(n, {});
   dissipation.assign(n, {});

@@ -45,6 +45,15 @@ struct ContactRecord {
   }
 };
 
+// The parameters the law reads at every step of a pair without dashpots (and c_n), in one
+// cache line: a mirror of part of its ContactParams (PairTable::set_params keeps both). The
+// rest (r̄, R, c_s, c_r, c_t) is read where a contact forms, is measured, or has dashpots.
+struct alignas(64) HotParams {
+  double K_n = 0.0, K_s = 0.0, K_r = 0.0, K_t = 0.0;  // [N/m], [N/m], [N m/rad], [N m/rad]
+  double mu = 0.0, roll_cap_per_Fn = 0.0, twist_cap_per_Fn = 0.0;  // [-], [m], [m]
+  double c_n = 0.0;  // [N s/m]
+};
+
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
 // the normal points from j to i (contact-model.md §4).
 class PairTable {
@@ -61,10 +70,15 @@ class PairTable {
   std::vector<std::uint32_t> i, j;             // particle indices
   std::vector<std::uint8_t> active;            // touching at the last evaluation
   std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
-  std::vector<contact::ContactParams> params;  // valid while active
+  std::vector<contact::ContactParams> params;  // valid while active (write with set_params)
+  std::vector<HotParams> hot;                  // the law's part of params (set_params)
   std::vector<contact::ContactState> state;    // valid while active
   std::vector<ContactForces> out;              // last evaluation (valid while active)
   std::vector<contact::Dissipation> dissipation;  // last step's (ledger on) [J]
+  void set_params(std::size_t k, const contact::ContactParams& p) {
+    params[k] = p;
+    hot[k] = {p.K_n, p.K_s, p.K_r, p.K_t, p.mu, p.roll_cap_per_Fn, p.twist_cap_per_Fn, p.c_n};
+  }
   // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
   // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs
   // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]). A pair
@@ -88,6 +102,7 @@ class WallContactTable {
   std::vector<contact::ContactState> state;
   std::vector<ContactForces> out;              // on the particle (torque_j unused)
   std::vector<contact::Dissipation> dissipation;
+  void set_params(std::size_t k, const contact::ContactParams& q) { params[k] = q; }
   // Per particle index, its wall contacts are entries [first[p], first[p] + count[p]).
   std::vector<std::uint32_t> first;
   std::vector<std::uint8_t> count;

@@ -30,6 +30,7 @@ struct PairArrays {
   const std::uint32_t *ti, *tj;
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
+  HotParams* hot;
   contact::ContactState* state;
   ContactForces* out;
   contact::Dissipation* diss;
@@ -54,6 +55,7 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
   std::uint8_t* const active = a.active;
   std::uint8_t* const flags = a.flags;
   contact::ContactParams* const params = a.params;
+  HotParams* const hot = a.hot;
   contact::ContactState* const state = a.state;
   ContactForces* const out = a.out;
 
@@ -87,7 +89,23 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
         d, Pack4(dist2[0], dist2[1], dist2[2], dist2[3]), gather4(v, i), gather4(w, i), ri,
         gather4(v, j), gather4(w, j), rj, Pack4(dt));
     contact::BasicContactState<Pack4> s = contact::load_state4(state, k);
-    const auto res = contact::evaluate_as<Ledger, Dashpots>(contact::load_params4(params, k), s, m);
+    // The parameters from their hot part (one cache line per contact); the other dashpots
+    // from the full record only when there are dashpots (r̄ and R are not used by the law).
+    contact::BasicContactParams<Pack4> p;
+    p.K_n = gather4(hot, k, &HotParams::K_n);
+    p.K_s = gather4(hot, k, &HotParams::K_s);
+    p.K_r = gather4(hot, k, &HotParams::K_r);
+    p.K_t = gather4(hot, k, &HotParams::K_t);
+    p.mu = gather4(hot, k, &HotParams::mu);
+    p.roll_cap_per_Fn = gather4(hot, k, &HotParams::roll_cap_per_Fn);
+    p.twist_cap_per_Fn = gather4(hot, k, &HotParams::twist_cap_per_Fn);
+    if constexpr (Dashpots) {
+      p.c_n = gather4(hot, k, &HotParams::c_n);
+      p.c_s = gather4(params, k, &contact::ContactParams::c_s);
+      p.c_r = gather4(params, k, &contact::ContactParams::c_r);
+      p.c_t = gather4(params, k, &contact::ContactParams::c_t);
+    }
+    const auto res = contact::evaluate_as<Ledger, Dashpots>(p, s, m);
     for (int l = 0; l < 4; ++l) {
       state[k[l]] = contact::state_lane(s, l);
       out[k[l]] = {lane(res.force_i, l), lane(res.torque_i, l), lane(res.torque_j, l)};
@@ -147,6 +165,8 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
         out[k] = {};  // the per-particle sums add it unconditionally
       } else {
         params[k] = contact::sphere_sphere_params(a.model, r[ti[k]], r[tj[k]]);
+        const contact::ContactParams& q = params[k];
+        hot[k] = {q.K_n, q.K_s, q.K_r, q.K_t, q.mu, q.roll_cap_per_Fn, q.twist_cap_per_Fn, q.c_n};
         state[k] = {};
         active[k] = 1;
       }
@@ -198,7 +218,7 @@ void Simulation::evaluate_pairs(double dt_eval) {
   const std::size_t n = t.size();
   const PairArrays arrays{P_.x.data(),      P_.v.data(),      P_.w.data(),      P_.radius.data(),
                           t.i.data(),       t.j.data(),       t.active.data(),  t.flags.data(),
-                          t.params.data(),  t.state.data(),   t.out.data(),     t.dissipation.data(),
+                          t.params.data(),  t.hot.data(),    t.state.data(),   t.out.data(),     t.dissipation.data(),
                           cfg_.model,       box_,             dt_eval,          cfg_.max_overlap_fraction};
   int bad = 0;
 #pragma omp parallel reduction(| : bad) if (n >= parallel_min_items())

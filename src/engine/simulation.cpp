@@ -174,7 +174,7 @@ void Simulation::set_model(const contact::ModelParams& m) {
     const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
     const double u_n = P_.radius[i] + P_.radius[j] - norm(box_.minimum_image(P_.x[i] - P_.x[j]));
     before += contact::elastic_energy(pairs_.params[k], pairs_.state[k], u_n).total();
-    pairs_.params[k] = contact::sphere_sphere_params(m, P_.radius[i], P_.radius[j]);
+    pairs_.set_params(k, contact::sphere_sphere_params(m, P_.radius[i], P_.radius[j]));
     contact::ContactState& s = pairs_.state[k];
     if (pairs_.params[k].K_s <= 0.0) s.F_s = {};  // a spring that no longer exists holds nothing
     if (pairs_.params[k].K_r <= 0.0) s.M_r = {};
