@@ -170,6 +170,7 @@ class Simulation {
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
   bool overlap_blown_ = false;
+  bool damping_zero_ = false;  // P_.damping_force / damping_torque hold only +0 (set by gather_damp_kick)
   EnergyLedger ledger_;
   std::function<void(const std::string&)> warn_;
   bool warned_dt_ = false;

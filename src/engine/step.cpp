@@ -43,10 +43,11 @@ void Simulation::integrate_first_half() {
   const double* im = P_.inv_mass.data();
   const double* iI = P_.inv_inertia.data();
   int any = 0;
+  const bool damped = !damping_zero_;  // else F_d = M_d = 0 exactly: not read (same bits)
 #pragma omp parallel for schedule(static) reduction(| : any) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (F[i] + Fd[i]) * (im[i] * h);
-    w[i] += (M[i] + Md[i]) * (iI[i] * h);
+    v[i] += (damped ? F[i] + Fd[i] : F[i]) * (im[i] * h);
+    w[i] += (damped ? M[i] + Md[i] : M[i]) * (iI[i] * h);
     Vec3 p = x[i] + v[i] * dt;
     for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
     x[i] = p;
@@ -82,11 +83,33 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) cons
 }
 
 // gather_forces + apply_damping (ledger off) + integrate_second_half, per particle in one
-// parallel pass: the same arithmetic in the same order, one barrier instead of three.
+// parallel pass: the same arithmetic in the same order, one barrier instead of three. Without
+// local damping (α = 0) the damping terms are exact zeros: they are zeroed once and neither
+// computed, stored nor added (F + (±0) = F: the same bits, F never being −0).
 void Simulation::gather_damp_kick() {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
   const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt;
+  if (alpha == 0.0) {
+    if (!damping_zero_) {
+      std::fill(P_.damping_force.begin(), P_.damping_force.end(), Vec3{});
+      std::fill(P_.damping_torque.begin(), P_.damping_torque.end(), Vec3{});
+      damping_zero_ = true;
+    }
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+    for (std::size_t p = 0; p < n; ++p) {
+      Vec3 f, m;
+      sum_contact_forces(p, f, m);
+      const Vec3 force = f + g * P_.mass[p];
+      P_.force[p] = force;
+      P_.torque[p] = m;
+      P_.v[p] += force * (P_.inv_mass[p] * h);
+      P_.w[p] += m * (P_.inv_inertia[p] * h);
+    }
+    sum_wall_forces();
+    return;
+  }
+  damping_zero_ = false;
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t p = 0; p < n; ++p) {
     Vec3 f, m;
@@ -171,6 +194,7 @@ struct DampingWork {
 }  // namespace
 
 void Simulation::apply_damping() {
+  damping_zero_ = false;  // written below (±0 when α = 0)
   const double alpha = cfg_.local_damping;
   if (!cfg_.ledger) {
     integration::apply_local_damping(P_.force, P_.v, P_.torque, P_.w, alpha, P_.damping_force,

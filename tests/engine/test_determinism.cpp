@@ -24,7 +24,10 @@ struct Outcome {
 
 // A busy scenario: 343 spheres with random motion, all mechanisms on, two servo walls, two
 // moving walls, one periodic axis (y), small skin so that the lists are rebuilt often.
-Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 300) {
+// alpha < 0: the config's local damping throughout; else alpha for the first third, none for
+// the second, alpha again for the last (the undamped path skips the damping terms).
+Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 300,
+                 double alpha = -1.0) {
   omp_set_num_threads(threads);
   parallel_min_items() = 0;  // parallel regions even for this small system
   testing::Lattice L;
@@ -44,7 +47,16 @@ Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 
   sim.set_wall_servo(WallId::x_hi, 5e4);
   sim.set_wall_velocity(WallId::z_lo, 2e-5);
   sim.set_wall_velocity(WallId::z_hi, -2e-5);
-  sim.step(steps);
+  if (alpha < 0.0) {
+    sim.step(steps);
+  } else {
+    sim.set_local_damping(alpha);
+    sim.step(steps / 3);
+    sim.set_local_damping(0.0);
+    sim.step(steps / 3);
+    sim.set_local_damping(alpha);
+    sim.step(steps - 2 * (steps / 3));
+  }
   Outcome r;
   r.snap = testing::snapshot(sim);
   for (int w = 0; w < walls::kWallCount; ++w) {
@@ -84,6 +96,19 @@ TEST(Determinism, LedgerOnOrOffGivesTheSameTrajectory) {
   EXPECT_TRUE(testing::identical(on.snap, off.snap));
   EXPECT_EQ(on.wall_pos, off.wall_pos);
   EXPECT_EQ(off.ledger.local_damping, 0.0);  // it really was off
+}
+
+TEST(Determinism, UndampedStepsGiveTheSameTrajectoryWithTheLedgerOnOrOff) {
+  // Without the ledger an undamped step neither computes nor adds the damping terms; with it,
+  // they are computed (±0): the trajectories must still agree to the bit, at 1 and 2 threads.
+  const Outcome on = scenario(2, true, 20, 300, 0.3);
+  const Outcome off = scenario(2, false, 20, 300, 0.3);
+  const Outcome off1 = scenario(1, false, 20, 300, 0.3);
+  EXPECT_TRUE(testing::identical(on.snap, off.snap));
+  EXPECT_TRUE(testing::identical(off.snap, off1.snap));
+  EXPECT_EQ(on.wall_pos, off.wall_pos);
+  const Outcome damped = scenario(2, false, 20, 300, 0.3 + 0.1);
+  EXPECT_FALSE(testing::identical(damped.snap, off.snap));  // the damping did act
 }
 
 TEST(Determinism, ReSortingParticlesDoesNotChangeResults) {
