@@ -23,7 +23,15 @@ struct Mask4 {
   Mask4() : m{} {}
   explicit Mask4(bool b) : m{} { if (b) m = ~m; }
   Mask4(pack_detail::i4 bits) : m(bits) {}
-  [[gnu::always_inline]] bool operator[](int l) const { return m[l] != 0; }
+  // Lane l set ⇔ bit l set (one instruction with AVX: the sign bits of the four lanes).
+  [[gnu::always_inline]] int bits() const {
+#if defined(__AVX__)
+    return __builtin_ia32_movmskpd256(pack_detail::d4(m));
+#else
+    return (m[0] != 0 ? 1 : 0) | (m[1] != 0 ? 2 : 0) | (m[2] != 0 ? 4 : 0) | (m[3] != 0 ? 8 : 0);
+#endif
+  }
+  [[gnu::always_inline]] bool operator[](int l) const { return (bits() >> l) & 1; }
 };
 [[gnu::always_inline]] inline Mask4 operator&&(const Mask4& a, const Mask4& b) { return {a.m & b.m}; }
 [[gnu::always_inline]] inline Mask4 operator||(const Mask4& a, const Mask4& b) { return {a.m | b.m}; }
@@ -103,17 +111,14 @@ struct ScalarOfVec<Vec3x4> {
 // --- the shims of core/lanes.hpp for packs ----------------------------------------------------
 template <>
 struct MaskOps<Mask4> {
-  [[gnu::always_inline]] static bool any(const Mask4& m) {
-    return ((m.m[0] | m.m[1]) | (m.m[2] | m.m[3])) != 0;
-  }
-  [[gnu::always_inline]] static bool all(const Mask4& m) {
-    return ((m.m[0] & m.m[1]) & (m.m[2] & m.m[3])) != 0;
-  }
+  [[gnu::always_inline]] static bool any(const Mask4& m) { return m.bits() != 0; }
+  [[gnu::always_inline]] static bool all(const Mask4& m) { return m.bits() == 15; }
   template <class F>
   [[gnu::always_inline]] static void for_each(const Mask4& m, F& f) {
-    if (!any(m)) return;
+    const int b = m.bits();
+    if (b == 0) return;
     for (int l = 0; l < 4; ++l)
-      if (m[l]) f(l);
+      if (b & (1 << l)) f(l);
   }
 };
 template <>
