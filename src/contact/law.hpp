@@ -198,6 +198,49 @@ template <class S>
   s.n = n;
 }
 
+namespace detail {
+
+// One of Table 1's rows 2–4: the incremental spring `stored` (a vector in the tangent plane,
+// or a signed scalar about n) of stiffness K, capped at `cap` — where K > 0 (elsewhere it does
+// not exist and stays as it is) — and its dashpot c Δ/Δt, active only while elastic. `total`
+// receives the elastic value plus the dashpot (zero where the spring does not exist). Returns
+// the lanes at the limit; adds the plastic and viscous work when the pointers are set.
+template <bool Dashpots, class S, class T>
+[[gnu::always_inline]] inline MaskOf<S> spring_row(T& stored, T& total, const T& increment, S K,
+                                                   S cap, S c, S inv_dt, S* plastic, S* viscous) {
+  constexpr bool scalar = std::is_same_v<T, S>;
+  const MaskOf<S> on = K > 0.0;
+  if (!any_lane(on)) return MaskOf<S>{false};
+  T value = stored;
+  S work = plastic ? *plastic : S(0.0);
+  MaskOf<S> limit;
+  if constexpr (scalar) {
+    limit = on && capped_scalar_spring(value, increment, K, cap, plastic ? &work : nullptr);
+  } else {
+    limit = on && capped_vector_spring(value, increment, K, cap, plastic ? &work : nullptr);
+  }
+  stored = select(on, value, stored);
+  total = select(on, stored, T{});
+  if (plastic) *plastic = select(on, work, *plastic);
+  if constexpr (Dashpots) {
+    const MaskOf<S> damp = on && !limit && c > 0.0;
+    if (any_lane(damp)) {
+      const T dashpot = -c * inv_dt * increment;
+      total = select(damp, total + dashpot, total);
+      S power;  // the dashpot's work on the increment
+      if constexpr (scalar) {
+        power = dashpot * increment;
+      } else {
+        power = dot(dashpot, increment);
+      }
+      if (viscous) *viscous = select(damp, *viscous - power, *viscous);
+    }
+  }
+  return limit;
+}
+
+}  // namespace detail
+
 // --- the composed law -------------------------------------------------------------------------
 
 // One step of one contact (or of a pack of contacts). Updates the history in `s` and returns
@@ -231,70 +274,22 @@ template <bool Energy, bool Dashpots, class S>
   if constexpr (Dashpots) inv_dt = select(m.dt > 0.0, 1.0 / m.dt, S(0.0));
 
   // Tangential (Table 1, row 2): F_s ← F_s − K_s Δu_s, |F_s| ≤ μ F_n.
-  const MaskOf<S> s_on = p.K_s > 0.0;
-  if (any_lane(s_on)) {
-    V F = s.F_s;
-    S plastic = d ? d->plastic_s : S(0.0);
-    const MaskOf<S> limit = capped_vector_spring(F, m.du_s, p.K_s, p.mu * fn.elastic, d ? &plastic : nullptr);
-    r.sliding = s_on && limit;
-    s.F_s = select(s_on, F, s.F_s);
-    r.F_s = select(s_on, s.F_s, V{});
-    if (d) d->plastic_s = select(s_on, plastic, d->plastic_s);
-    if constexpr (Dashpots) {
-      const MaskOf<S> damp = s_on && !r.sliding && p.c_s > 0.0;  // dashpot only while elastic
-      if (any_lane(damp)) {
-        const V dashpot = -p.c_s * inv_dt * m.du_s;
-        r.F_s = select(damp, r.F_s + dashpot, r.F_s);
-        if (d) d->viscous = select(damp, d->viscous - dot(dashpot, m.du_s), d->viscous);
-      }
-    }
-  }
+  r.sliding = detail::spring_row<Dashpots>(s.F_s, r.F_s, m.du_s, p.K_s, p.mu * fn.elastic, p.c_s,
+                                           inv_dt, d ? &d->plastic_s : nullptr, viscous);
 
   // Rolling and twisting parts of the relative rotation (Eq. 33).
   const S dtheta_t = dot(m.dtheta, n);
   const V dtheta_r = m.dtheta - dtheta_t * n;
 
   // Rolling (Table 1, row 3): M_r ← M_r − K_r Δθ_r, |M_r| ≤ ζ_c F_n R / 4.
-  const MaskOf<S> r_on = p.K_r > 0.0;
-  if (any_lane(r_on)) {
-    V M = s.M_r;
-    S plastic = d ? d->plastic_r : S(0.0);
-    const MaskOf<S> limit = capped_vector_spring(M, dtheta_r, p.K_r, p.roll_cap_per_Fn * fn.elastic,
-                                                 d ? &plastic : nullptr);
-    r.rolling = r_on && limit;
-    s.M_r = select(r_on, M, s.M_r);
-    r.M_r = select(r_on, s.M_r, V{});
-    if (d) d->plastic_r = select(r_on, plastic, d->plastic_r);
-    if constexpr (Dashpots) {
-      const MaskOf<S> damp = r_on && !r.rolling && p.c_r > 0.0;
-      if (any_lane(damp)) {
-        const V dashpot = -p.c_r * inv_dt * dtheta_r;
-        r.M_r = select(damp, r.M_r + dashpot, r.M_r);
-        if (d) d->viscous = select(damp, d->viscous - dot(dashpot, dtheta_r), d->viscous);
-      }
-    }
-  }
+  r.rolling = detail::spring_row<Dashpots>(s.M_r, r.M_r, dtheta_r, p.K_r,
+                                           p.roll_cap_per_Fn * fn.elastic, p.c_r, inv_dt,
+                                           d ? &d->plastic_r : nullptr, viscous);
 
   // Twisting (Table 1, row 4): M_t ← M_t − K_t Δθ_t, |M_t| ≤ 0.65 μ F_n R.
-  const MaskOf<S> t_on = p.K_t > 0.0;
-  if (any_lane(t_on)) {
-    S M = s.M_t;
-    S plastic = d ? d->plastic_t : S(0.0);
-    const MaskOf<S> limit = capped_scalar_spring(M, dtheta_t, p.K_t, p.twist_cap_per_Fn * fn.elastic,
-                                                 d ? &plastic : nullptr);
-    r.twisting = t_on && limit;
-    s.M_t = select(t_on, M, s.M_t);
-    r.M_t = select(t_on, s.M_t, S(0.0));
-    if (d) d->plastic_t = select(t_on, plastic, d->plastic_t);
-    if constexpr (Dashpots) {
-      const MaskOf<S> damp = t_on && !r.twisting && p.c_t > 0.0;
-      if (any_lane(damp)) {
-        const S dashpot = -p.c_t * inv_dt * dtheta_t;
-        r.M_t = select(damp, r.M_t + dashpot, r.M_t);
-        if (d) d->viscous = select(damp, d->viscous - dashpot * dtheta_t, d->viscous);
-      }
-    }
-  }
+  r.twisting = detail::spring_row<Dashpots>(s.M_t, r.M_t, dtheta_t, p.K_t,
+                                            p.twist_cap_per_Fn * fn.elastic, p.c_t, inv_dt,
+                                            d ? &d->plastic_t : nullptr, viscous);
 
   // Forces and moments on i and j (spec §4): T_i = (−r'_i n) × F_s + M, T_j = (r'_j n) ×
   // (−F_s) − M, both from the one cross product n × F_s.

@@ -90,12 +90,7 @@ void Simulation::gather_damp_kick() {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
   const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt;
-  if (alpha == 0.0) {
-    if (!damping_zero_) {
-      std::fill(P_.damping_force.begin(), P_.damping_force.end(), Vec3{});
-      std::fill(P_.damping_torque.begin(), P_.damping_torque.end(), Vec3{});
-      damping_zero_ = true;
-    }
+  auto pass = [&]<bool Damped>() {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::size_t p = 0; p < n; ++p) {
       Vec3 f, m;
@@ -103,26 +98,29 @@ void Simulation::gather_damp_kick() {
       const Vec3 force = f + g * P_.mass[p];
       P_.force[p] = force;
       P_.torque[p] = m;
-      P_.v[p] += force * (P_.inv_mass[p] * h);
-      P_.w[p] += m * (P_.inv_inertia[p] * h);
+      if constexpr (Damped) {
+        const Vec3 fd = integration::local_damping(force, P_.v[p], alpha);
+        const Vec3 md = integration::local_damping(m, P_.w[p], alpha);
+        P_.damping_force[p] = fd;
+        P_.damping_torque[p] = md;
+        P_.v[p] += (force + fd) * (P_.inv_mass[p] * h);
+        P_.w[p] += (m + md) * (P_.inv_inertia[p] * h);
+      } else {
+        P_.v[p] += force * (P_.inv_mass[p] * h);
+        P_.w[p] += m * (P_.inv_inertia[p] * h);
+      }
     }
-    sum_wall_forces();
-    return;
-  }
-  damping_zero_ = false;
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::size_t p = 0; p < n; ++p) {
-    Vec3 f, m;
-    sum_contact_forces(p, f, m);
-    const Vec3 force = f + g * P_.mass[p];
-    P_.force[p] = force;
-    P_.torque[p] = m;
-    const Vec3 fd = integration::local_damping(force, P_.v[p], alpha);
-    const Vec3 md = integration::local_damping(m, P_.w[p], alpha);
-    P_.damping_force[p] = fd;
-    P_.damping_torque[p] = md;
-    P_.v[p] += (force + fd) * (P_.inv_mass[p] * h);
-    P_.w[p] += (m + md) * (P_.inv_inertia[p] * h);
+  };
+  if (alpha == 0.0) {
+    if (!damping_zero_) {
+      std::fill(P_.damping_force.begin(), P_.damping_force.end(), Vec3{});
+      std::fill(P_.damping_torque.begin(), P_.damping_torque.end(), Vec3{});
+      damping_zero_ = true;
+    }
+    pass.template operator()<false>();
+  } else {
+    damping_zero_ = false;
+    pass.template operator()<true>();
   }
   sum_wall_forces();
 }
