@@ -53,6 +53,9 @@ struct alignas(64) HotParams {
   double mu = 0.0, roll_cap_per_Fn = 0.0, twist_cap_per_Fn = 0.0;  // [-], [m], [m]
   double c_n = 0.0;  // [N s/m]
 };
+inline HotParams hot_params(const contact::ContactParams& p) {
+  return {p.K_n, p.K_s, p.K_r, p.K_t, p.mu, p.roll_cap_per_Fn, p.twist_cap_per_Fn, p.c_n};
+}
 
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
 // the normal points from j to i (contact-model.md §4).
@@ -77,7 +80,7 @@ class PairTable {
   std::vector<contact::Dissipation> dissipation;  // last step's (ledger on) [J]
   void set_params(std::size_t k, const contact::ContactParams& p) {
     params[k] = p;
-    hot[k] = {p.K_n, p.K_s, p.K_r, p.K_t, p.mu, p.roll_cap_per_Fn, p.twist_cap_per_Fn, p.c_n};
+    hot[k] = hot_params(p);
   }
   // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
   // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs

@@ -58,7 +58,6 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
   HotParams* const hot = a.hot;
   contact::ContactState* const state = a.state;
   ContactForces* const out = a.out;
-
   contact::Dissipation* const diss = a.diss;
   const MinimumImage minimum_image(a.box);
   const double dt = a.dt, frac = a.max_overlap_fraction;
@@ -165,8 +164,7 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
         out[k] = {};  // the per-particle sums add it unconditionally
       } else {
         params[k] = contact::sphere_sphere_params(a.model, r[ti[k]], r[tj[k]]);
-        const contact::ContactParams& q = params[k];
-        hot[k] = {q.K_n, q.K_s, q.K_r, q.K_t, q.mu, q.roll_cap_per_Fn, q.twist_cap_per_Fn, q.c_n};
+        hot[k] = hot_params(params[k]);  // as PairTable::set_params
         state[k] = {};
         active[k] = 1;
       }
