@@ -5,6 +5,7 @@
 #include <array>
 #include <limits>
 
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
 namespace granlab {
@@ -56,9 +57,10 @@ struct MinimumImage {
       half[a] = b.periodic[a] ? 0.5 * b.length(a) : std::numeric_limits<double>::infinity();
     }
   }
-  static double one(double d, double L, double half) {
-    const double up = d - L, down = d + L;
-    return d > half ? up : (d < -half ? down : d);
+  // One component; S is double or a pack of lanes (core/lanes.hpp: the same choice per lane).
+  template <class S>
+  static S one(const S& d, const S& L, const S& half) {
+    return select(d > half, d - L, select(d < -half, d + L, d));
   }
   Vec3 operator()(const Vec3& d) const {
     return {one(d.x, L.x, half.x), one(d.y, L.y, half.y), one(d.z, L.z, half.z)};

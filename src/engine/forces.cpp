@@ -182,12 +182,10 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
   const Vec3x4 L{Pack4(minimum_image.L.x), Pack4(minimum_image.L.y), Pack4(minimum_image.L.z)};
   const Vec3x4 H{Pack4(minimum_image.half.x), Pack4(minimum_image.half.y),
                  Pack4(minimum_image.half.z)};
-  auto image = [](const Pack4& d, const Pack4& L_a, const Pack4& h) {  // MinimumImage::one
-    return select(d > h, d - L_a, select(d < -h, d + L_a, d));
-  };
   for (; k + 4 <= end; k += 4) {
     const Vec3x4 s = gather4(x, ti + k) - gather4(x, tj + k);
-    const Vec3x4 d{image(s.x, L.x, H.x), image(s.y, L.y, H.y), image(s.z, L.z, H.z)};
+    const Vec3x4 d{MinimumImage::one(s.x, L.x, H.x), MinimumImage::one(s.y, L.y, H.y),
+                   MinimumImage::one(s.z, L.z, H.z)};
     const Pack4 reach = gather4(r, ti + k) + gather4(r, tj + k);
     const Pack4 dist2 = norm2(d);
     const Mask4 touching = dist2 < reach * reach;
