@@ -19,7 +19,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <functional>
 #include <string>
 #include <vector>
@@ -136,17 +135,13 @@ class Simulation {
   void check_blow_up_particles() const;   // checks.cpp
   // Non-finite state, or moving more than max_step_fraction of its radius in one step
   // (|v| Δt > frac r, or a surface speed |ω| r Δt > frac r).
-  // Branch-free (it runs for every particle every step): |a| ≤ DBL_MAX is false exactly for
-  // ±∞ and NaN.
   bool particle_blown_up(std::size_t i) const {
-    constexpr double big = std::numeric_limits<double>::max();
     const auto finite = [](const Vec3& a) {
-      return (std::abs(a.x) <= big) & (std::abs(a.y) <= big) & (std::abs(a.z) <= big);
+      return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
     };
     const double lim = cfg_.max_step_fraction * P_.radius[i] / cfg_.dt;
-    return !(finite(P_.x[i]) & finite(P_.v[i]) & finite(P_.w[i])) |
-           (norm2(P_.v[i]) > lim * lim) |
-           (norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim);
+    return !finite(P_.x[i]) || !finite(P_.v[i]) || !finite(P_.w[i]) ||
+           norm2(P_.v[i]) > lim * lim || norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim;
   }
   void report_overlap_blow_up() const;
   void check_time_step();
