@@ -86,7 +86,7 @@ void Simulation::save(const std::string& path) const {
   w.put(cfg_);
   w.put(box_);
   w.put(walls_);
-  w.put(ledger_);
+  w.put(ledger());  // with its stored energies of now
   w.put(step_);
   w.put(builds_);
   w.put(skin_);

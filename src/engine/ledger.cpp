@@ -57,7 +57,12 @@ ElasticParts Simulation::elastic_energy_now() const {
   return total.e;
 }
 
-void Simulation::compute_ledger_state() {
+const EnergyLedger& Simulation::ledger() const {
+  if (cfg_.ledger) compute_ledger_state();
+  return ledger_;
+}
+
+void Simulation::compute_ledger_state() const {
   ledger_.elastic = elastic_energy_now();
   const KineticSum k = block_sum<KineticSum>(P_.size(), [&](std::size_t i) {
     return KineticSum{0.5 * P_.mass[i] * norm2(P_.v[i]), 0.5 * P_.inertia[i] * norm2(P_.w[i])};

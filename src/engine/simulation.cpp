@@ -18,8 +18,7 @@ Simulation::Simulation(ParticleSet particles, const Box& box, const SimulationCo
   init_walls();
   rebuild_neighbours(true);
   evaluate_contacts(0.0);  // forces of the initial configuration (no increments)
-  gather_forces();
-  apply_damping();
+  gather_damp_kick(false);
   check_time_step();
   reset_ledger();
 }
@@ -183,7 +182,6 @@ void Simulation::set_model(const contact::ModelParams& m) {
   }
   set_wall_model(cfg_.wall_model);  // wall params depend on the model too (E, ξ, β, ζ_c)
   ledger_.model_change += after - before;
-  if (cfg_.ledger) compute_ledger_state();
   check_time_step();
 }
 
@@ -207,7 +205,6 @@ void Simulation::set_wall_model(const contact::WallModel& wm) {
     after += contact::elastic_energy(wall_contacts_.params[k], s, u_n).total();
   }
   ledger_.model_change += after - before;
-  if (cfg_.ledger) compute_ledger_state();
 }
 
 void Simulation::set_ledger(bool on) {

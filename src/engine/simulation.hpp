@@ -93,7 +93,8 @@ class Simulation {
   const SimulationConfig& config() const { return cfg_; }
   std::int64_t step_count() const { return step_; }
   double time() const { return static_cast<double>(step_) * cfg_.dt; }  // [s]
-  const EnergyLedger& ledger() const { return ledger_; }
+  // The ledger; its current stored energies (elastic, kinetic) are computed when it is read.
+  const EnergyLedger& ledger() const;
   void reset_ledger();  // start the ledger afresh from the current state
   // Critical step estimate from the current contacts (critical_timestep.hpp).
   integration::CriticalStep critical_time_step() const;
@@ -118,11 +119,9 @@ class Simulation {
   void move_walls();
   void update_neighbours();
   void evaluate_contacts(double dt_eval);
-  void gather_forces();
   void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const;  // step.cpp
-  void gather_damp_kick();  // gather_forces + apply_damping + integrate_second_half (ledger off)
-  void apply_damping();
-  void integrate_second_half();
+  // Forces gathered per particle, local damping, and (kick) the second half kick; ledger: D_d, W_g.
+  void gather_damp_kick(bool kick);
   void measure();
 
   // Helpers.
@@ -146,7 +145,7 @@ class Simulation {
   void report_overlap_blow_up() const;
   void check_time_step();
   void update_box_from_walls();
-  void compute_ledger_state();           // ledger.cpp
+  void compute_ledger_state() const;     // ledger.cpp: the current stored energies
   void accumulate_dissipation();
   ElasticParts elastic_energy_now() const;
   double wall_velocity_for_step(int w) const;
@@ -166,7 +165,12 @@ class Simulation {
   std::int64_t builds_ = 0;
   bool overlap_blown_ = false;
   bool damping_zero_ = false;  // P_.damping_force / damping_torque hold only +0 (set by gather_damp_kick)
-  EnergyLedger ledger_;
+  mutable EnergyLedger ledger_;  // mutable: its current-state fields are refreshed when read
+  struct DampingWork {
+    double dissipated = 0.0;  // D_d of one block of particles this step [J]
+    double gravity = 0.0;     // W_g of one block of particles this step [J]
+  };
+  std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
   std::function<void(const std::string&)> warn_;
   bool warned_dt_ = false;
 };

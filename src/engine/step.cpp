@@ -17,18 +17,12 @@ void Simulation::step_once() {
   move_walls();             // wall velocities (fixed / prescribed / servo), positions, box
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
   evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
-  if (cfg_.ledger) {
-    gather_forces();          // per-particle sums in fixed id order; wall forces
-    apply_damping();          // local damping F_d, M_d (ledger: D_d, W_g)
-    integrate_second_half();  // v += a Δt/2
-  } else {
-    gather_damp_kick();       // the same three phases in one pass over the particles
-  }
-  measure();                // boundary work; ledger energies and dissipation
+  gather_damp_kick(true);   // per-particle sums in fixed id order, local damping, v += a Δt/2
+  measure();                // boundary work; the ledger's dissipation
 }
 
 // v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), and the blow-up test, in
-// one parallel pass (the arithmetic of integration::kick and integration::drift).
+// one parallel pass (integration::kick_one and drift_one).
 void Simulation::integrate_first_half() {
   const std::size_t n = P_.size();
   const double h = 0.5 * cfg_.dt, dt = cfg_.dt;
@@ -46,11 +40,9 @@ void Simulation::integrate_first_half() {
   const bool damped = !damping_zero_;  // else F_d = M_d = 0 exactly: not read (same bits)
 #pragma omp parallel for schedule(static) reduction(| : any) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (damped ? F[i] + Fd[i] : F[i]) * (im[i] * h);
-    w[i] += (damped ? M[i] + Md[i] : M[i]) * (iI[i] * h);
-    Vec3 p = x[i] + v[i] * dt;
-    for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
-    x[i] = p;
+    integration::kick_one(v[i], w[i], damped ? F[i] + Fd[i] : F[i], damped ? M[i] + Md[i] : M[i],
+                          im[i], iI[i], h);
+    integration::drift_one(x[i], v[i], dt, box);
     any |= particle_blown_up(i) ? 1 : 0;
   }
   if (any) check_blow_up_particles();  // finds the worst particle and throws
@@ -82,47 +74,76 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) cons
   }
 }
 
-// gather_forces + apply_damping (ledger off) + integrate_second_half, per particle in one
-// parallel pass: the same arithmetic in the same order, one barrier instead of three. Without
-// local damping (α = 0) the damping terms are exact zeros: they are zeroed once and neither
-// computed, stored nor added (F + (±0) = F: the same bits, F never being −0).
-void Simulation::gather_damp_kick() {
+namespace {
+// Particles per block of the ledger's damping sums: fixed (independent of the thread count, so
+// the sums have the same bits at any thread count) and small enough to balance two threads.
+inline constexpr std::size_t kParticleBlock = 256;
+}  // namespace
+
+// The force phase, per particle in one parallel pass: the contact force and moment summed in
+// the fixed order of sum_contact_forces (+ gravity), the local damping F_d = −α|F| sign(v),
+// M_d = −α|M| sign(ω), and (kick) the second half kick v += (F + F_d)/m Δt/2,
+// ω += (M + M_d)/I Δt/2. With the ledger, also D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ
+// (Δx = v Δt, Δθ = ω Δt: the half-step velocities that moved the particles) and W_g = m g·Δx,
+// summed in fixed blocks of particles. Without local damping (α = 0) the damping terms are exact
+// zeros: once the arrays hold only zeros they are neither computed, stored nor added
+// (F + (±0) = F: the same bits, F never being −0).
+void Simulation::gather_damp_kick(bool kick) {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
-  const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt;
-  auto pass = [&]<bool Damped>() {
+  const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt, dt = cfg_.dt;
+  const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
+  std::vector<DampingWork>& work = damping_work_;
+  work.assign(cfg_.ledger ? blocks : 0, DampingWork{});
+  auto pass = [&]<bool Damped, bool Ledger>() {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-    for (std::size_t p = 0; p < n; ++p) {
-      Vec3 f, m;
-      sum_contact_forces(p, f, m);
-      const Vec3 force = f + g * P_.mass[p];
-      P_.force[p] = force;
-      P_.torque[p] = m;
-      if constexpr (Damped) {
-        const Vec3 fd = integration::local_damping(force, P_.v[p], alpha);
-        const Vec3 md = integration::local_damping(m, P_.w[p], alpha);
-        P_.damping_force[p] = fd;
-        P_.damping_torque[p] = md;
-        P_.v[p] += (force + fd) * (P_.inv_mass[p] * h);
-        P_.w[p] += (m + md) * (P_.inv_inertia[p] * h);
-      } else {
-        P_.v[p] += force * (P_.inv_mass[p] * h);
-        P_.w[p] += m * (P_.inv_inertia[p] * h);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      DampingWork sum;
+      const std::size_t end = std::min(n, (b + 1) * kParticleBlock);
+      for (std::size_t p = b * kParticleBlock; p < end; ++p) {
+        Vec3 f, m;
+        sum_contact_forces(p, f, m);
+        const Vec3 force = f + g * P_.mass[p];
+        P_.force[p] = force;
+        P_.torque[p] = m;
+        Vec3 f_total = force, m_total = m;
+        if constexpr (Damped) {
+          const Vec3 fd = integration::local_damping(force, P_.v[p], alpha);
+          const Vec3 md = integration::local_damping(m, P_.w[p], alpha);
+          if constexpr (Ledger)
+            sum.dissipated += -0.5 * (dot(P_.damping_force[p] + fd, P_.v[p]) +
+                                      dot(P_.damping_torque[p] + md, P_.w[p])) * dt;
+          P_.damping_force[p] = fd;
+          P_.damping_torque[p] = md;
+          f_total = force + fd;
+          m_total = m + md;
+        }
+        if constexpr (Ledger) sum.gravity += dot(g * P_.mass[p], P_.v[p]) * dt;
+        if (kick)
+          integration::kick_one(P_.v[p], P_.w[p], f_total, m_total, P_.inv_mass[p],
+                                P_.inv_inertia[p], h);
       }
+      if constexpr (Ledger) work[b] = sum;
     }
   };
-  if (alpha == 0.0) {
-    if (!damping_zero_) {
-      std::fill(P_.damping_force.begin(), P_.damping_force.end(), Vec3{});
-      std::fill(P_.damping_torque.begin(), P_.damping_torque.end(), Vec3{});
-      damping_zero_ = true;
-    }
-    pass.template operator()<false>();
-  } else {
-    damping_zero_ = false;
-    pass.template operator()<true>();
-  }
+  // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the
+  // ledger's trapezoid takes the old terms' half); from then on the terms are skipped.
+  const bool damped = alpha != 0.0 || !damping_zero_;
+  if (cfg_.ledger)
+    damped ? pass.template operator()<true, true>() : pass.template operator()<false, true>();
+  else
+    damped ? pass.template operator()<true, false>() : pass.template operator()<false, false>();
+  damping_zero_ = alpha == 0.0;
   sum_wall_forces();
+  if (cfg_.ledger && step_ > 0) {  // the setup evaluation moves nothing
+    DampingWork total;
+    for (const DampingWork& w : work) {
+      total.dissipated += w.dissipated;
+      total.gravity += w.gravity;
+    }
+    ledger_.local_damping += total.dissipated;
+    ledger_.gravity_work += total.gravity;
+  }
 }
 
 void Simulation::move_walls() {
@@ -166,65 +187,6 @@ void Simulation::evaluate_contacts(double dt_eval) {
   if (overlap_blown_) report_overlap_blow_up();
 }
 
-void Simulation::gather_forces() {
-  const std::size_t n = P_.size();
-  const Vec3 g = cfg_.gravity;
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::size_t p = 0; p < n; ++p) {
-    Vec3 f, m;
-    sum_contact_forces(p, f, m);
-    P_.force[p] = f + g * P_.mass[p];
-    P_.torque[p] = m;
-  }
-  sum_wall_forces();
-}
-
-namespace {
-struct DampingWork {
-  double dissipated = 0.0;  // D_d this step [J]
-  double gravity = 0.0;     // W_g this step [J]
-  DampingWork& operator+=(const DampingWork& o) {
-    dissipated += o.dissipated;
-    gravity += o.gravity;
-    return *this;
-  }
-};
-}  // namespace
-
-void Simulation::apply_damping() {
-  damping_zero_ = false;  // written below (±0 when α = 0)
-  const double alpha = cfg_.local_damping;
-  if (!cfg_.ledger) {
-    integration::apply_local_damping(P_.force, P_.v, P_.torque, P_.w, alpha, P_.damping_force,
-                                     P_.damping_torque);
-    return;
-  }
-  // Same damping values, plus D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ with Δx = v Δt,
-  // Δθ = ω Δt (the half-step velocities that moved the particles), and W_g = m g·Δx.
-  const double dt = cfg_.dt;
-  const Vec3 g = cfg_.gravity;
-  const DampingWork sum = block_sum<DampingWork>(P_.size(), [&](std::size_t i) {
-    const Vec3 fd = integration::local_damping(P_.force[i], P_.v[i], alpha);
-    const Vec3 md = integration::local_damping(P_.torque[i], P_.w[i], alpha);
-    DampingWork d;
-    d.dissipated = -0.5 * (dot(P_.damping_force[i] + fd, P_.v[i]) +
-                           dot(P_.damping_torque[i] + md, P_.w[i])) * dt;
-    d.gravity = dot(g * P_.mass[i], P_.v[i]) * dt;
-    P_.damping_force[i] = fd;
-    P_.damping_torque[i] = md;
-    return d;
-  });
-  if (step_ > 0) {  // the setup evaluation moves nothing
-    ledger_.local_damping += sum.dissipated;
-    ledger_.gravity_work += sum.gravity;
-  }
-}
-
-void Simulation::integrate_second_half() {
-  integration::kick(P_.v, P_.w, P_.force, P_.damping_force, P_.torque, P_.damping_torque,
-                    P_.inv_mass, P_.inv_inertia, 0.5 * cfg_.dt);
-}
-
 void Simulation::measure() {
   for (int w = 0; w < walls::kWallCount; ++w) {
     // W += ½(F⁰ + F¹)·Δu, Δu along the wall's axis (trapezoidal, like the contact springs).
@@ -233,10 +195,7 @@ void Simulation::measure() {
     walls_[w].work += dW;
     ledger_.boundary_work += dW;
   }
-  if (cfg_.ledger) {
-    accumulate_dissipation();
-    compute_ledger_state();
-  }
+  if (cfg_.ledger) accumulate_dissipation();  // the stored energies are read on demand (ledger())
 }
 
 }  // namespace granlab::engine

@@ -10,8 +10,8 @@ void kick(std::span<Vec3> v, std::span<Vec3> w, std::span<const Vec3> force,
   const std::size_t n = v.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (force[i] + damping_force[i]) * (inv_mass[i] * h);
-    w[i] += (torque[i] + damping_torque[i]) * (inv_inertia[i] * h);
+    kick_one(v[i], w[i], force[i] + damping_force[i], torque[i] + damping_torque[i], inv_mass[i],
+             inv_inertia[i], h);
   }
 }
 
@@ -19,9 +19,7 @@ void drift(std::span<Vec3> x, std::span<const Vec3> v, double dt, const Box& box
   const std::size_t n = x.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 p = x[i] + v[i] * dt;
-    for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
-    x[i] = p;
+    drift_one(x[i], v[i], dt, box);
   }
 }
 

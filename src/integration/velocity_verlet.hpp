@@ -13,6 +13,21 @@
 
 namespace granlab::integration {
 
+// One particle: v += F / m · h and ω += M / I · h (F, M including any damping) [SI]. The
+// engine's fused passes and the array versions below all go through these two.
+inline void kick_one(Vec3& v, Vec3& w, const Vec3& force, const Vec3& torque, double inv_mass,
+                     double inv_inertia, double h) {
+  v += force * (inv_mass * h);
+  w += torque * (inv_inertia * h);
+}
+
+// One particle: x += v Δt, wrapped into the box on periodic axes.
+inline void drift_one(Vec3& x, const Vec3& v, double dt, const Box& box) {
+  Vec3 p = x + v * dt;
+  for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
+  x = p;
+}
+
 // v += (F + F_d) / m · h and ω += (M + M_d) / I · h for every particle (h = Δt/2) [SI].
 void kick(std::span<Vec3> v, std::span<Vec3> w, std::span<const Vec3> force,
           std::span<const Vec3> damping_force, std::span<const Vec3> torque,
