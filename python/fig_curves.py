@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from fig_common import col, group, read, run_label
+from fig_common import col, e0_label, group, read, run_label
 
 QUANTITIES = [("q_Pa", "q [kPa]", 1e-3), ("stress_ratio", "(σ1−σ3)/(σ1+σ3) [-]", 1.0),
               ("e", "void ratio e [-]", 1.0), ("CN", "CN [-]", 1.0)]
@@ -35,14 +35,16 @@ def curves_grid(plt, folder, csv_name, panel_key, label_fn, title):
 
 def fig11(plt, d):
     fig, _ = curves_grid(plt, d, "fig11_curves.csv", ("beta",),
-                         lambda r: f"{r['sample']} σ3={r['sigma3_Pa'] / 1000:g} kPa",
+                         lambda r: (f"{r['sample']} {e0_label(r)} "
+                                    f"σ3={r['sigma3_Pa'] / 1000:g} kPa"),
                          "Fig. 11 — CTC at several β")
     return {"fig11_ctc_beta.png": fig}
 
 
 def fig12(plt, d):
     fig, axes = curves_grid(plt, d, "fig12_curves.csv", ("sample",),
-                            lambda r: f"{r['test']} σ3={r['sigma3_Pa'] / 1000:g} kPa",
+                            lambda r: (f"{r['test']} {e0_label(r)} "
+                                       f"σ3={r['sigma3_Pa'] / 1000:g} kPa"),
                             "Fig. 12 — PSC vs CTC; markers: void ratio in the shear band")
     band = read(d, "fig12_band.csv")
     samples = list(group(read(d, "fig12_curves.csv"), "sample").keys())
@@ -75,7 +77,7 @@ def fig14(plt, d):
         for (test, sample, s3), rr in group(rows, "test", "sample", "sigma3_Pa").items():
             rr = sorted(rr, key=lambda r: r["beta"])
             ax.plot(col(rr, "beta"), col(rr, key), "o-" if test == "ctc" else "s--",
-                    label=f"{test} {sample} σ3={s3 / 1000:g} kPa")
+                    label=f"{test} {sample} {e0_label(rr)} σ3={s3 / 1000:g} kPa")
         ax.set_xlabel("β [-]")
         ax.set_title(f"{name} friction angle")
         ax.grid(alpha=0.3)
@@ -97,7 +99,8 @@ def fig16(plt, d):
         ax = axes[i // ncol][i % ncol]
         for run, lr in group(rr, "run").items():
             ax.plot(np.array(col(lr, "p_Pa")) / 1000, col(lr, "e"), lw=0.8,
-                    label=f"{lr[0]['sample']} σ3={lr[0]['sigma3_Pa'] / 1000:g}")
+                    label=(f"{lr[0]['sample']} {e0_label(lr[0])} "
+                           f"σ3={lr[0]['sigma3_Pa'] / 1000:g}"))
         pts = [r for r in cs if r["test"] == test and r["beta"] == beta]
         ax.plot([r["p_cs_Pa"] / 1000 for r in pts], [r["e_cs"] for r in pts], "k*", ms=9,
                 label="critical state")

@@ -2,7 +2,7 @@
 Fig. 15 (rose diagrams of contact normals)."""
 import numpy as np
 
-from fig_common import col, group, read
+from fig_common import col, e0_label, group, read
 
 
 def section(plt, d, fig_no):
@@ -68,7 +68,8 @@ def fig15(plt, d):
                        linewidth=0.3)
             ax.set_title(f"{plane}: {s} [% of contacts]", fontsize=9)
     r0 = rows[0]
-    fig.suptitle(f"Fig. 15 — contact-normal roses, {r0['test']} {r0['sample']} β={r0['beta']:g} "
+    fig.suptitle(f"Fig. 15 — contact-normal roses, {r0['test']} {r0['sample']} {e0_label(r0)} "
+                 f"β={r0['beta']:g} "
                  f"σ3={r0['sigma3_Pa'] / 1000:g} kPa at ε1 = {r0['eps_1'] * 100:.2f}% "
                  f"(x–z: 0° = +x, 90° = +z; x–y: 90° = +y)")
     fig.tight_layout()

@@ -4,7 +4,9 @@
 usage: run_figures.py RUN_DIR  — reads RUN_DIR/history.csv (written by the lab driver; columns
 in docs/outputs.md) and writes into RUN_DIR:
 
-  fig_shear.png       deviator q, stress ratio, void ratio e, coordination number CN vs eps_1
+  fig_shear.png       deviator q, stress ratio, void ratio e, coordination number CN vs eps_1;
+                      its title gives the void ratio before shearing and its target
+                      (summary.json, when present)
   fig_energy.png      energy densities vs eps_1, and each dissipation / the elastic energy
                       as a share of the boundary work W
   fig_volumetric.png  volumetric strain eps_v vs eps_1
@@ -14,6 +16,7 @@ Exit status: 0 on success, 1 if history.csv is missing, empty, lacks a column or
 rows (the message says which), 2 on a usage error.
 """
 import csv
+import json
 import os
 import sys
 
@@ -73,7 +76,19 @@ def load_shear_rows(path):
             for k, name in enumerate(header) if k != stage}
 
 
-def fig_shear(h, out):
+def void_ratio_title(run_dir):
+    """The title suffix ', e0 = 0.672 (target 0.65)': the void ratio before shearing and its
+    target from RUN_DIR/summary.json (e_before_shear, e_ini_target); '' when either is missing."""
+    try:
+        with open(os.path.join(run_dir, "summary.json"), encoding="utf-8") as f:
+            s = json.load(f)
+        e0, target = float(s["e_before_shear"]), float(s["e_ini_target"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return ""
+    return f", e0 = {e0:.3f} (target {target:g})"
+
+
+def fig_shear(h, out, title=""):
     x = 100.0 * h["eps_1"]
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True)
     (a, b), (c, d) = axes
@@ -97,7 +112,7 @@ def fig_shear(h, out):
         ax.grid(True, alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel(r"axial strain $\varepsilon_1$ [%]")
-    fig.suptitle("Triaxial shearing")
+    fig.suptitle("Triaxial shearing" + title)
     fig.tight_layout()
     fig.savefig(out, dpi=150)
     plt.close(fig)
@@ -175,7 +190,7 @@ def main(argv):
     except HistoryError as err:
         print(f"run_figures.py: {err}", file=sys.stderr)
         return 1
-    fig_shear(h, os.path.join(run_dir, "fig_shear.png"))
+    fig_shear(h, os.path.join(run_dir, "fig_shear.png"), void_ratio_title(run_dir))
     fig_energy(h, os.path.join(run_dir, "fig_energy.png"))
     fig_volumetric(h, os.path.join(run_dir, "fig_volumetric.png"))
     print(f"wrote fig_shear.png, fig_energy.png, fig_volumetric.png in {run_dir}")

@@ -33,11 +33,12 @@ RunList with_shear(const RunList& runs) {
 }
 
 std::vector<std::string> id_cells(const RunInfo& r) {
-  return {cell(r.name), r.test, r.sample, num(r.e_ini_target), num(r.beta), num(r.zeta_c),
-          cell(variant_name(r)), num(r.sigma3_Pa)};
+  return {cell(r.name), r.test, r.sample, num(r.e_ini_target), num(r.e_before_shear),
+          num(r.beta), num(r.zeta_c), cell(variant_name(r)), num(r.sigma3_Pa)};
 }
-const std::vector<std::string> kIdHeader = {"run", "test", "sample", "e_ini", "beta", "zeta_c",
-                                            "variant", "sigma3_Pa"};
+// e_ini: the target void ratio; e_before_shear: the one reached (the figure labels show both)
+const std::vector<std::string> kIdHeader = {
+    "run", "test", "sample", "e_ini", "e_before_shear", "beta", "zeta_c", "variant", "sigma3_Pa"};
 std::vector<std::string> header_with(std::vector<std::string> extra) {
   std::vector<std::string> h = kIdHeader;
   h.insert(h.end(), extra.begin(), extra.end());

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "analysis/figure_select.hpp"
@@ -9,8 +10,56 @@
 #include "analysis/trends.hpp"
 #include "core/error.hpp"
 #include "io/json_writer.hpp"
+#include "measurements/void_ratio.hpp"
 
 namespace granlab::analysis {
+
+namespace {
+
+// "0.6723", with the marker and the difference when off the target, "–" when unknown.
+std::string reached_void_ratio(const RunInfo& r) {
+  if (!std::isfinite(r.e_before_shear)) return "–";
+  std::string s = fmt::format("{:.4f}", r.e_before_shear);
+  if (r.void_ratio_off_target())
+    s += fmt::format(" {} ({:+.4f})", kOffTargetMarker, r.e_before_shear - r.e_ini_target);
+  return s;
+}
+
+std::string target_void_ratio(const RunInfo& r) {
+  return std::isfinite(r.e_ini_target) ? fmt::format("{:g}", r.e_ini_target) : "–";
+}
+
+}  // namespace
+
+std::string friction_table(const std::vector<RunInfo>& runs) {
+  std::string md =
+      "## Runs: void ratio before shearing, friction angles (virtual-lab.md §5, Fig. 14)\n\n"
+      "| run | test | sample | β | ζ_c | variant | σ3 [kPa] | e target | e before shear | "
+      "peak φ [°] | ε1 at peak | residual φ [°] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::size_t off = 0;
+  for (const auto& r : runs) {
+    if (!r.has_shear()) continue;  // a prepared sample (campaign) or a run stopped early
+    if (r.void_ratio_off_target()) ++off;
+    const std::string id =
+        fmt::format("| {} | {} | {} | {:g} | {:g} | {} | {:g} | {} | {} |", r.name, r.test,
+                    r.sample, r.beta, r.zeta_c, variant_name(r), r.sigma3_Pa / 1000.0,
+                    target_void_ratio(r), reached_void_ratio(r));
+    try {
+      const auto s = run_strength(r);
+      md += fmt::format("{} {:.2f} | {:.4f} | {:.2f} |\n", id, s.peak_phi_deg, s.strain_at_peak,
+                        s.residual_phi_deg);
+    } catch (const Error&) {
+      md += fmt::format("{} – | – | – |\n", id);
+    }
+  }
+  md += fmt::format(
+      "\ne target: the target void ratio of the last layer (`e_ini_target`); e before shear: the "
+      "void ratio measured before shearing (`e_before_shear`), the state each run was sheared "
+      "from. {} = the two differ by more than {:g} (the difference in brackets): {} run(s).\n",
+      kOffTargetMarker, measurements::kVoidRatioTolerance, off);
+  return md;
+}
 
 std::string write_report(const std::vector<RunInfo>& runs, const std::string& runs_dir,
                          const std::string& out_dir, const std::vector<FigureNote>& figures) {
@@ -34,21 +83,8 @@ std::string write_report(const std::vector<RunInfo>& runs, const std::string& ru
                                  f.line.r_squared)
                    : fmt::format("| {} | {:g} | {} | {} | – | – | – (needs ≥ 2 σ3) |\n", f.test,
                                  f.beta, f.points, f.sigma3_values);
-  md += "\n## Friction angles (virtual-lab.md §5, Fig. 14)\n\n"
-        "| run | test | sample | β | ζ_c | variant | σ3 [kPa] | peak φ [°] | ε1 at peak | residual φ [°] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : runs) {
-    if (!r.has_shear()) continue;  // a prepared sample (campaign) or a run stopped early
-    try {
-      const auto s = run_strength(r);
-      md += fmt::format("| {} | {} | {} | {:g} | {:g} | {} | {:g} | {:.2f} | {:.4f} | {:.2f} |\n",
-                        r.name, r.test, r.sample, r.beta, r.zeta_c, variant_name(r),
-                        r.sigma3_Pa / 1000.0, s.peak_phi_deg, s.strain_at_peak, s.residual_phi_deg);
-    } catch (const Error&) {
-      md += fmt::format("| {} | {} | {} | {:g} | {:g} | {} | {:g} | – | – | – |\n", r.name, r.test,
-                        r.sample, r.beta, r.zeta_c, variant_name(r), r.sigma3_Pa / 1000.0);
-    }
-  }
+  md += '\n';
+  md += friction_table(runs);
   md += "\n## Qualitative trends of figures.md, computed\n\n"
         "| trend | computed as | result | evidence |\n|---|---|---|---|\n";
   for (const auto& c : trend_checks(runs))

@@ -16,6 +16,15 @@ struct FigureNote {
   bool drawn = false;
 };
 
+// The marker of a run whose void ratio before shearing is off its target (RunInfo::
+// void_ratio_off_target) in report.md.
+inline constexpr const char* kOffTargetMarker = "⚠";
+
+// The friction-angle section of report.md: one row per run with shear rows (identity, the
+// target and the reached void ratio before shearing side by side, the off-target marker, peak
+// and residual φ), then a note defining the two void ratios and counting the marked runs.
+std::string friction_table(const std::vector<RunInfo>& runs);
+
 // Writes out_dir/report.md; returns its path.
 std::string write_report(const std::vector<RunInfo>& runs, const std::string& runs_dir,
                          const std::string& out_dir, const std::vector<FigureNote>& figures);

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "measurements/void_ratio.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,6 +50,10 @@ std::string RunInfo::label() const {
   return s;
 }
 
+bool RunInfo::void_ratio_off_target() const {
+  return measurements::void_ratio_off_target(e_before_shear, e_ini_target);
+}
+
 RunInfo load_run(const std::string& dir, const std::string& name) {
   RunInfo r;
   r.dir = dir;
@@ -81,6 +86,13 @@ RunInfo load_run(const std::string& dir, const std::string& name) {
   }
   const fs::path history = fs::path(dir) / "history.csv";
   if (fs::exists(history)) r.shear = select_rows(read_text_table(history.string()), "stage", "shear");
+  // the void ratio reached before shearing: summary.json, else e of the first shear row
+  r.e_before_shear = std::nan("");
+  if (auto v = r.summary.number("e_before_shear")) {
+    r.e_before_shear = *v;
+  } else if (!r.shear.rows.empty() && r.shear.has("e")) {
+    r.e_before_shear = r.shear.numbers("e").front();
+  }
   return r;
 }
 

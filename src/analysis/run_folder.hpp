@@ -18,6 +18,7 @@ struct RunInfo {
   std::string test;    // "ctc" or "psc"
   std::string sample;  // "dense", "loose" or "custom"
   double e_ini_target = 0.0;  // target void ratio after the last layer [-]
+  double e_before_shear = 0.0;  // void ratio reached before shearing [-] (NaN if unknown)
   double beta = 0.0;          // shape parameter [-]
   double zeta_c = 0.0;        // local crushing parameter [-]
   double mu = 0.0;            // inter-particle friction [-]
@@ -33,6 +34,8 @@ struct RunInfo {
   // A short label, e.g. "ctc dense b=0.3 s3=100kPa".
   std::string label() const;
   bool has_shear() const { return shear.rows.size() >= 2; }
+  // True when e_before_shear is off e_ini_target by more than measurements::kVoidRatioTolerance.
+  bool void_ratio_off_target() const;
 };
 
 // Reads one run folder; throws granlab::Error if summary.json is missing or unreadable. A

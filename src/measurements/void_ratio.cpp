@@ -1,5 +1,6 @@
 #include "measurements/void_ratio.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -26,6 +27,11 @@ double void_ratio(double box_volume_m3, double solids_volume_m3) {
 
 double void_ratio(const WallBox& box, std::span<const double> radii_m) {
   return void_ratio(box.volume_m3(), solids_volume_m3(radii_m));
+}
+
+bool void_ratio_off_target(double e_reached, double e_target) {
+  return std::isfinite(e_reached) && std::isfinite(e_target) &&
+         std::abs(e_reached - e_target) > kVoidRatioTolerance;
 }
 
 }  // namespace granlab::measurements

@@ -16,6 +16,7 @@
 #include "measurements/fabric.hpp"
 #include "measurements/measurement_sphere.hpp"
 #include "measurements/strength.hpp"
+#include "measurements/void_ratio.hpp"
 #include "procedures/progress.hpp"
 #include "procedures/psd.hpp"
 #include "procedures/stages.hpp"
@@ -208,6 +209,15 @@ std::string saved_state_stage(const std::string& state_file) {
   return stage;
 }
 
+std::optional<std::string> void_ratio_warning(double e_before_shear, double e_target) {
+  if (!measurements::void_ratio_off_target(e_before_shear, e_target)) return std::nullopt;
+  return fmt::format("void ratio before shearing e = {:.4f} differs from the target e_ini = {:g} "
+                     "by {:+.4f} (more than {:g}): the sample is sheared from its measured state "
+                     "(e = {:.4f}), not from the target",
+                     e_before_shear, e_target, e_before_shear - e_target,
+                     measurements::kVoidRatioTolerance, e_before_shear);
+}
+
 void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string start_stage = "fresh";
@@ -306,6 +316,8 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
     }
   }
   const SampleState before_shear = measure(s.sim(), ShearReference{wall_box(s.sim()), 0, 0, 0});
+  const double e_target = cfg.preparation.void_ratios.back();  // e_ini_target of summary.json
+  if (auto w = void_ratio_warning(before_shear.void_ratio, e_target)) s.warn(*w);
   shear_stage(s);
   progress.finish();
   history.close();
@@ -316,6 +328,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   describe(sum, cfg);
   sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
   sum.set("e_before_shear", before_shear.void_ratio);
+  sum.set("e_before_shear_deviation", before_shear.void_ratio - e_target);
   sum.set("p_before_shear", before_shear.stress.p);
   const auto st = measurements::strength(shear.eps_1, shear.phi);
   sum.set("peak_phi_deg", st.peak_phi_deg);

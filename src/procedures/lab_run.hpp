@@ -2,6 +2,7 @@
 // One complete virtual-laboratory test into a run folder (docs/outputs.md): the stages of
 // stages.hpp with history.csv, snapshots, restartable states and summary.json.
 
+#include <optional>
 #include <string>
 
 #include "procedures/lab_config.hpp"
@@ -20,6 +21,11 @@ struct RunOptions {
 // Runs the test. Throws granlab::Error on bad input or a failed run (files written so far are
 // complete: rows are flushed, states and summaries written atomically).
 void run_lab(const LabConfig& cfg, const RunOptions& options);
+
+// The warning given before shearing when the void ratio measured then, e_before_shear, differs
+// from the target void ratio of the last layer, e_target, by more than
+// measurements::kVoidRatioTolerance (0.01); nothing when within it or when either is not finite.
+std::optional<std::string> void_ratio_warning(double e_before_shear, double e_target);
 
 // Stage of a saved state file ("prepared" or "isotropic"), from its sidecar <file>.stage.
 std::string saved_state_stage(const std::string& state_file);

@@ -19,13 +19,18 @@ const char* kHistoryHeader =
     "CN,n_contacts,frac_sliding,frac_rolling,frac_twisting,E_n,E_s,E_r,E_t,E_k,D_s,D_r,D_t,D_damp,"
     "D_visc,W,balance_error,unbalanced_ratio,inertial_number,servo_error";
 
-void fake_run(const fs::path& dir, const std::string& test, double beta, double s3) {
+// `e_before_shear` < 0: summary.json without the key (the report then reads e of the first
+// shear row, 0.65 here).
+void fake_run(const fs::path& dir, const std::string& test, double beta, double s3,
+              double e_before_shear = -1.0) {
   fs::create_directories(dir / "snapshots");
+  const std::string e0 =
+      e_before_shear < 0 ? "" : fmt::format(R"("e_before_shear": {}, )", e_before_shear);
   std::ofstream(dir / "summary.json") << fmt::format(
-      R"({{"title": "fake", "test": "{}", "sample": "dense", "e_ini_target": 0.65, "beta": {},
+      R"({{"title": "fake", "test": "{}", "sample": "dense", "e_ini_target": 0.65, {}"beta": {},
   "zeta_c": 2.1, "mu": 0.5, "rolling": true, "twisting": true, "equal_stiffness": false,
   "sigma3": {}, "peak_phi_deg": null, "stages": {{"shear": {{"steps": 10}}}}, "uniformity": {{"void_ratios": [0.6, 0.61]}}}})",
-      test, beta, s3);
+      test, e0, beta, s3);
   std::ofstream h(dir / "history.csv");
   h << kHistoryHeader << "\n";
   h << "1,1,isotropic,0,0,0,0,1,1,1,0,1,0,0,0.65,4,100,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,nan,0\n";
@@ -83,7 +88,7 @@ TEST(FigureCli, ReportOnFakeRuns) {
   const fs::path root = fs::temp_directory_path() / fmt::format("granlab_fig_e2e_{}", ::getpid());
   fs::remove_all(root);
   fake_run(root / "runs" / "a", "ctc", 0.1, 100e3);
-  fake_run(root / "runs" / "b", "ctc", 0.3, 100e3);
+  fake_run(root / "runs" / "b", "ctc", 0.3, 100e3, 0.672);  // sheared 0.022 off its target
   fake_run(root / "runs" / "nested" / "c", "ctc", 0.3, 200e3);
   fake_run(root / "runs" / "d", "psc", 0.3, 100e3);
   const fs::path out = root / "out";
@@ -104,6 +109,21 @@ TEST(FigureCli, ReportOnFakeRuns) {
     EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << text;
   // Figs. 17 and 19 have no runs here: skipped with a message, not an error
   EXPECT_NE(text.find("Fig. 17: skipped"), std::string::npos) << text;
+  // report.md: target and reached void ratio before shearing side by side, b marked
+  std::ifstream rep(out / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(rep)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("| e target | e before shear |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| 0.65 | 0.6720 ⚠ (+0.0220) |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| a | ctc | dense | 0.1 | 2.1 | rolling+twisting | 100 | 0.65 | 0.6500 |"),
+            std::string::npos)
+      << report;
+  // the figure CSVs carry both, for the labels
+  std::ifstream curves(out / "fig11_curves.csv");
+  std::string header;
+  std::getline(curves, header);
+  EXPECT_EQ(header.rfind("run,test,sample,e_ini,e_before_shear,beta,zeta_c,variant,sigma3_Pa,", 0),
+            0u)
+      << header;
   std::ifstream csl(out / "fig16_csl.csv");
   const std::string csl_text((std::istreambuf_iterator<char>(csl)), std::istreambuf_iterator<char>());
   EXPECT_NE(csl_text.find("ctc,0.3,2,2,1,"), std::string::npos) << csl_text;  // fitted

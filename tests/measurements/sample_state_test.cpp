@@ -22,6 +22,16 @@ TEST(VoidRatio, SimpleCubicPacking) {
   EXPECT_THROW(void_ratio(1.0, 0.0), granlab::Error);
 }
 
+TEST(VoidRatio, OffTargetBeyondTheTolerance) {
+  EXPECT_DOUBLE_EQ(kVoidRatioTolerance, 0.01);
+  EXPECT_TRUE(void_ratio_off_target(0.672, 0.65));   // +0.022
+  EXPECT_TRUE(void_ratio_off_target(0.635, 0.65));   // −0.015: either sign
+  EXPECT_FALSE(void_ratio_off_target(0.655, 0.65));  // +0.005
+  EXPECT_FALSE(void_ratio_off_target(0.65, 0.65));
+  EXPECT_FALSE(void_ratio_off_target(std::nan(""), 0.65));  // unknown: nothing to report
+  EXPECT_FALSE(void_ratio_off_target(0.7, std::nan("")));
+}
+
 TEST(LimitFractions, ThresholdIsStrictlyAbove099) {
   std::vector<ContactView> c(4);
   const double s[4] = {1.0, 0.995, 0.99, 0.5};

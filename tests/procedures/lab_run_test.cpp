@@ -68,6 +68,18 @@ History read_history(const fs::path& file) {
   return h;
 }
 
+// The number after "key": in summary.json (NaN if absent or null).
+double summary_number(const std::string& json, const std::string& key) {
+  const std::string tag = "\"" + key + "\": ";
+  const auto at = json.find(tag);
+  if (at == std::string::npos) return std::nan("");
+  try {
+    return std::stod(json.substr(at + tag.size()));
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
 // One preparation serves every check: ctest runs each TEST in its own process, so the checks
 // of the one run are sections of one test (a per-process fixture would prepare it 7 times).
 void check_run_folder(const fs::path& dir) {
@@ -86,6 +98,16 @@ void check_run_folder(const fs::path& dir) {
     EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
   // the resolved config reads back as a config
   EXPECT_NO_THROW(read_lab_config_file((dir / "config.resolved.toml").string()));
+  // the void ratio before shearing beside its target; the warning exactly when off by > 0.01
+  const double e0 = summary_number(summary, "e_before_shear");
+  const double target = summary_number(summary, "e_ini_target");
+  EXPECT_DOUBLE_EQ(target, 0.9);  // the last layer of the tiny lab
+  EXPECT_NEAR(summary_number(summary, "e_before_shear_deviation"), e0 - target, 1e-12);
+  const std::string warnings =
+      fs::exists(dir / "warnings.txt") ? granlab::testing::read_file(dir / "warnings.txt") : "";
+  EXPECT_EQ(warnings.find("void ratio before shearing") != std::string::npos,
+            std::abs(e0 - target) > 0.01)
+      << "e_before_shear = " << e0 << "\n" << warnings;
 }
 
 void check_ucm_targets(const History& h) {
@@ -189,6 +211,26 @@ TEST(SmallLab, PrepareShearRestartAndPlaneStrain) {
   check_resume(dir);
   check_psc(dir);
   check_refuses_overwrite(dir);
+}
+
+TEST(VoidRatioWarning, OnlyBeyondTheToleranceAndNamingBothValues) {
+  // 0.672 against 0.65: off by +0.022 > 0.01
+  const auto w = void_ratio_warning(0.672, 0.65);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NE(w->find("e = 0.6720"), std::string::npos) << *w;
+  EXPECT_NE(w->find("target e_ini = 0.65"), std::string::npos) << *w;
+  EXPECT_NE(w->find("+0.0220"), std::string::npos) << *w;
+  EXPECT_NE(w->find("measured state"), std::string::npos) << *w;
+  // below the target counts the same
+  const auto below = void_ratio_warning(0.635, 0.65);
+  ASSERT_TRUE(below.has_value());
+  EXPECT_NE(below->find("-0.0150"), std::string::npos) << *below;
+  // within 0.01: no warning
+  EXPECT_FALSE(void_ratio_warning(0.655, 0.65).has_value());
+  EXPECT_FALSE(void_ratio_warning(0.645, 0.65).has_value());
+  EXPECT_FALSE(void_ratio_warning(0.65, 0.65).has_value());
+  // an unmeasured value: nothing to compare
+  EXPECT_FALSE(void_ratio_warning(std::nan(""), 0.65).has_value());
 }
 
 TEST(LabCli, BadConfigIsRefusedBeforeAnyWork) {
