@@ -21,7 +21,7 @@ namespace granlab::engine {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'R', 'N', 'L', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 2;  // 2: contact records carry the last forces
+constexpr std::uint32_t kVersion = 3;  // 2: contact records carry the last forces; 3: FIRE
 
 class Writer {
  public:
@@ -90,6 +90,8 @@ void Simulation::save(const std::string& path) const {
   w.put(step_);
   w.put(builds_);
   w.put(skin_);
+  w.put(fire_);
+  w.put(affine_axis_);
   w.put(P_.next_id());
   w.put_vec(P_.x);
   w.put_vec(P_.v);
@@ -127,6 +129,8 @@ Simulation Simulation::restore(const std::string& path) {
   const auto step = r.get<std::int64_t>();
   const auto builds = r.get<std::int64_t>();
   const auto skin = r.get<double>();
+  const auto fire = r.get<FireState>();
+  const auto affine_axis = r.get<int>();
   ParticleSet ps;
   ps.set_next_id(r.get<ParticleId>());
   ps.x = r.get_vec<Vec3>();
@@ -161,6 +165,8 @@ Simulation Simulation::restore(const std::string& path) {
   sim.step_ = step;
   sim.builds_ = builds;
   sim.skin_ = skin;
+  sim.fire_ = fire;
+  sim.affine_axis_ = affine_axis;
   sim.update_box_from_walls();
   sim.rebuild_tables(pair_history, wall_history);  // wall sums come with the saved walls
   return sim;

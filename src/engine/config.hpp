@@ -2,6 +2,7 @@
 // Run settings of the engine (one struct, all SI).
 
 #include <array>
+#include <cstdint>
 
 #include "contact/model.hpp"
 #include "core/vec3.hpp"
@@ -11,6 +12,26 @@ namespace granlab::engine {
 
 // What to do when Δt exceeds the guaranteed-stable limit √2 Δt_crit (critical_timestep.hpp).
 enum class TimeStepPolicy { refuse, warn };
+
+// FIRE relaxation (Bitzek, Koskinen, Gähler, Moseler & Gumbsch 2006, "Structural relaxation
+// made simple", PRL 97, 170201), at the fixed time step of the run. After each step, with
+// P = Σ F·v + M·ω over all particles: if P > 0 the velocities are turned towards the forces,
+// v ← (1 − a) v + a |v| F/|F| (and ω with M), and after more than n_min such steps in a row
+// a ← a f_alpha; if P ≤ 0 every velocity is set to zero and a ← alpha_start. The kinetic energy
+// this removes is booked as damping (D_d). Used to relax the preparation stages.
+struct FireSettings {
+  bool enabled = false;
+  double alpha_start = 0.1;  // initial mixing a [-]
+  double f_alpha = 0.99;     // a is multiplied by this after each downhill step past n_min [-]
+  int n_min = 5;             // downhill steps before a starts to decrease
+};
+
+// The running state of FIRE (saved in checkpoints).
+struct FireState {
+  double alpha = 0.1;          // current mixing a [-]
+  std::int64_t downhill = 0;   // steps in a row with P > 0
+  std::int64_t freezes = 0;    // times the velocities were zeroed (information)
+};
 
 struct SimulationConfig {
   double dt = 0.0;                 // time step [s] (required, > 0)
@@ -27,6 +48,7 @@ struct SimulationConfig {
   double max_overlap_fraction = 0.3;  // blow-up: overlap > this × smaller radius [-]
   double max_step_fraction = 0.5;     // blow-up: |v| Δt > this × radius per step [-]
   TimeStepPolicy dt_policy = TimeStepPolicy::refuse;
+  FireSettings fire;               // FIRE relaxation after each step (off by default)
 };
 
 }  // namespace granlab::engine

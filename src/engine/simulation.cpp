@@ -82,7 +82,7 @@ void Simulation::add_particles(const std::vector<NewParticle>& add) {
     for (int a = 0; a < 3; ++a) P_.x.back()[a] = box_.wrap(a, P_.x.back()[a]);
   }
   validate_input();
-  rebuild_neighbours(true);
+  rebuild_neighbours(true, true);  // the new particles sorted in among the others
   check_time_step();
 }
 
@@ -109,7 +109,7 @@ void Simulation::set_wall_velocity(WallId w, double velocity) {
 }
 
 void Simulation::set_wall_servo(WallId w, double target_stress) {
-  set_wall_servo(w, target_stress, walls_[static_cast<int>(w)].servo);
+  set_wall_servo(w, target_stress, cfg_.servo);  // the run's own settings, not a stage's
 }
 
 void Simulation::set_wall_servo(WallId w, double target_stress, const walls::ServoSettings& s) {
@@ -117,8 +117,19 @@ void Simulation::set_wall_servo(WallId w, double target_stress, const walls::Ser
   walls::Wall& wall = walls_[static_cast<int>(w)];
   wall.mode = walls::WallMode::servo;
   wall.target_stress = target_stress;
-  if (s.max_speed > 0.0) wall.servo.max_speed = s.max_speed;
-  wall.servo.relaxation = s.relaxation;
+  wall.servo = s;
+  if (wall.servo.max_speed <= 0.0) {  // the default cap: 0.01 r_min per step
+    double r_min = 0.0;
+    if (P_.size() > 0) r_min = *std::min_element(P_.radius.begin(), P_.radius.end());
+    wall.servo.max_speed = 0.01 * r_min / cfg_.dt;
+  }
+}
+
+void Simulation::set_affine_axis(int axis) {
+  if (axis < -1 || axis > 2) throw Error("affine axis " + std::to_string(axis) + ": must be 0, 1, 2 or -1");
+  if (axis >= 0 && box_.periodic[axis])
+    throw Error("affine axis " + std::to_string(axis) + ": the axis is periodic (no walls)");
+  affine_axis_ = axis;
 }
 
 void Simulation::set_wall_position(WallId w, double position) {
@@ -146,8 +157,11 @@ double Simulation::wall_velocity_for_step(int w) const {
       return wall.velocity;
     case walls::WallMode::servo: {
       const auto id = static_cast<WallId>(w);
+      const double k = wall.servo.measured_stiffness
+                           ? std::min(wall.contact_stiffness, wall.response_stiffness)
+                           : wall.contact_stiffness;
       const double out = walls::servo_outward_speed(wall_stress(id), wall.target_stress,
-                                                    wall_area(id), wall.contact_stiffness, cfg_.dt,
+                                                    wall_area(id), k, cfg_.dt,
                                                     wall.servo.relaxation, wall.servo.max_speed);
       return walls::is_upper(id) ? out : -out;  // outward = +axis for the upper wall
     }

@@ -61,8 +61,18 @@ class Simulation {
   // --- walls ---------------------------------------------------------------------------------
   void set_wall_fixed(walls::WallId w);
   void set_wall_velocity(walls::WallId w, double velocity);  // along +axis [m/s]
-  void set_wall_servo(walls::WallId w, double target_stress);  // compressive > 0 [Pa]
+  // Servo to a target stress, compressive > 0 [Pa], with the run's settings (cfg.servo) or
+  // with settings of its own (max_speed 0: 0.01 r_min / Δt).
+  void set_wall_servo(walls::WallId w, double target_stress);
   void set_wall_servo(walls::WallId w, double target_stress, const walls::ServoSettings& s);
+  // Affine following along an axis (0, 1, 2; −1 = off): while on, every step the particles'
+  // coordinates on that axis are mapped affinely from the box between its two walls before
+  // the walls moved to the box after, x ← lo' + (x − lo) L'/L: the assembly is compressed or
+  // stretched homogeneously with the walls (LAMMPS "remap x"), instead of the deformation
+  // travelling in from the moving wall. Velocities are kept; the work of the mapping is not
+  // in the ledger.
+  void set_affine_axis(int axis);
+  int affine_axis() const { return affine_axis_; }
   // Put a wall at a position [m] at once (e.g. lift the top wall before adding a layer). Not
   // counted as boundary work (a jump has no defined force path): reset the ledger afterwards.
   void set_wall_position(walls::WallId w, double position);
@@ -77,6 +87,9 @@ class Simulation {
   void set_model(const contact::ModelParams& m);
   void set_wall_model(const contact::WallModel& w);
   void set_local_damping(double alpha) { cfg_.local_damping = alpha; }
+  // FIRE relaxation on or off (config.hpp); switching it on starts it afresh (a = alpha_start).
+  void set_fire(const FireSettings& f);
+  const FireState& fire_state() const { return fire_; }
   void set_ledger(bool on);  // switching on restarts the ledger (reset_ledger)
 
   // --- contacts ------------------------------------------------------------------------------
@@ -123,9 +136,12 @@ class Simulation {
   // Forces gathered per particle, local damping, and (kick) the second half kick; ledger: D_d, W_g.
   void gather_damp_kick(bool kick);
   void measure();
+  void relax_fire();  // fire.cpp
 
   // Helpers.
-  void rebuild_neighbours(bool allow_sort);  // neighbours.cpp
+  // Rebuild the lists; Morton re-sort every cfg.sort_every builds (allow_sort), or now
+  // (sort_now: new particles, a restored state; any order gives the same results).
+  void rebuild_neighbours(bool allow_sort, bool sort_now = false);  // neighbours.cpp
   void rebuild_tables(const std::vector<ContactRecord>& pair_history,
                       const std::vector<ContactRecord>& wall_history);
   template <bool Ledger, bool Dashpots> void evaluate_pairs(double dt_eval);  // forces.cpp
@@ -171,6 +187,8 @@ class Simulation {
     double gravity = 0.0;     // W_g of one block of particles this step [J]
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
+  FireState fire_;
+  int affine_axis_ = -1;
   std::function<void(const std::string&)> warn_;
   bool warned_dt_ = false;
 };

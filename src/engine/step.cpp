@@ -18,6 +18,7 @@ void Simulation::step_once() {
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
   evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
   gather_damp_kick(true);   // per-particle sums in fixed id order, local damping, v += a Δt/2
+  if (cfg_.fire.enabled) relax_fire();  // FIRE: velocities turned towards the forces, or zeroed
   measure();                // boundary work; the ledger's dissipation
 }
 
@@ -147,6 +148,9 @@ void Simulation::gather_damp_kick(bool kick) {
 }
 
 void Simulation::move_walls() {
+  const int aff = affine_axis_;
+  const double lo0 = aff >= 0 ? walls_[2 * aff].position : 0.0;
+  const double hi0 = aff >= 0 ? walls_[2 * aff + 1].position : 0.0;
   for (int w = 0; w < walls::kWallCount; ++w) {
     walls::Wall& wall = walls_[w];
     wall_force_old_[w] = wall.force;
@@ -158,6 +162,16 @@ void Simulation::move_walls() {
     wall.position += wall_step_du_[w];
   }
   update_box_from_walls();
+  if (aff >= 0) {  // affine following (set_affine_axis)
+    const double lo1 = walls_[2 * aff].position, hi1 = walls_[2 * aff + 1].position;
+    if (lo1 != lo0 || hi1 != hi0) {
+      const double scale = (hi1 - lo1) / (hi0 - lo0);
+      Vec3* x = P_.x.data();
+      const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+      for (std::size_t i = 0; i < n; ++i) x[i][aff] = lo1 + (x[i][aff] - lo0) * scale;
+    }
+  }
 }
 
 void Simulation::update_neighbours() {
@@ -194,6 +208,15 @@ void Simulation::measure() {
     const double dW = 0.5 * (wall_force_old_[w][a] + walls_[w].force[a]) * wall_step_du_[w];
     walls_[w].work += dW;
     ledger_.boundary_work += dW;
+    // The response stiffness (walls/wall.hpp): normal force change per inward displacement.
+    walls::Wall& wall = walls_[w];
+    const Vec3 n = walls::inward_normal(static_cast<walls::WallId>(w));
+    const double inward = wall_step_du_[w] * n[a];
+    if (inward != 0.0) {
+      const double k = std::max(0.0, (dot(wall.force, n) - dot(wall_force_old_[w], n)) / inward);
+      wall.response_stiffness =
+          k > wall.response_stiffness ? k : 0.9 * wall.response_stiffness + 0.1 * k;
+    }
   }
   if (cfg_.ledger) accumulate_dissipation();  // the stored energies are read on demand (ledger())
 }

@@ -1,5 +1,6 @@
 #include "measurements/contact_statistics.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace granlab::measurements {
@@ -47,6 +48,16 @@ double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
   for (const Vec3& f : unbalanced_forces_N) su += norm(f);
   for (const Vec3& f : contact_forces_N) sc += norm(f);
   return ratio_of_means(su, unbalanced_forces_N.size(), sc, contact_forces_N.size());
+}
+
+double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
+                              std::span<const Vec3> contact_forces_N, double reference_force_N) {
+  double su = 0.0, sc = 0.0;
+  for (const Vec3& f : unbalanced_forces_N) su += norm(f);
+  for (const Vec3& f : contact_forces_N) sc += norm(f);
+  const auto np = static_cast<double>(std::max<std::size_t>(unbalanced_forces_N.size(), 1));
+  const auto nc = static_cast<double>(std::max<std::size_t>(contact_forces_N.size(), 1));
+  return (su / np) / std::max(sc / nc, reference_force_N);
 }
 
 }  // namespace granlab::measurements

@@ -25,5 +25,12 @@ double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
                               std::span<const ContactView> contacts);
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
                               std::span<const Vec3> contact_forces_N);
+// The same, relative to a force scale that cannot vanish: (mean |F_unbalanced|) /
+// max(mean |F_contact|, reference_force_N), reference_force_N > 0 (e.g. σ d̄², the contact
+// force of a packing under the stress σ that a stage works at). An assembly whose contacts
+// carry next to nothing is then judged by how large its unbalanced forces are on the stage's
+// scale, not by a ratio of two vanishing numbers.
+double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
+                              std::span<const Vec3> contact_forces_N, double reference_force_N);
 
 }  // namespace granlab::measurements

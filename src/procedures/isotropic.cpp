@@ -14,6 +14,8 @@ void vertical_stage(LabSession& s) {
   s.sim().set_wall_servo(WallId::z_hi, c.preparation.vertical_stress);
   EquilibriumCriteria eq;
   eq.ratio = c.preparation.equilibrium_ratio;
+  eq.stress_scale = c.preparation.vertical_stress;
+  eq.motion = c.preparation.equilibrium_motion;
   eq.stress_tolerance = c.isotropic.stress_tolerance;
   eq.max_steps = c.preparation.equilibrium_max_steps;
   StageReport r = equilibrate(s, "vertical", eq);
@@ -28,9 +30,15 @@ void vertical_stage(LabSession& s) {
 
 void assign_test_model(LabSession& s) {
   s.sim().set_model(s.config().model);
-  s.reports.push_back(StageReport{"alternation", 0, 0.0, true,
-                                  fmt::format("beta = {:g}, mu = {:g} assigned to all contacts",
-                                              s.config().model.beta, s.config().model.mu)});
+  // From here on the test's own dynamics: local damping α, no FIRE.
+  s.sim().set_local_damping(s.config().engine.local_damping);
+  s.sim().set_fire(engine::FireSettings{});
+  StageReport r;
+  r.name = "alternation";
+  r.ended = "at once";
+  r.detail = fmt::format("beta = {:g}, mu = {:g} assigned to all contacts", s.config().model.beta,
+                         s.config().model.mu);
+  s.reports.push_back(r);
 }
 
 void isotropic_stage(LabSession& s) {
@@ -40,6 +48,8 @@ void isotropic_stage(LabSession& s) {
     s.sim().set_wall_servo(static_cast<WallId>(w), c.isotropic.sigma3);
   EquilibriumCriteria eq;
   eq.ratio = c.isotropic.equilibrium_ratio;
+  eq.stress_scale = c.isotropic.sigma3;
+  eq.motion = c.isotropic.equilibrium_motion;
   eq.stress_tolerance = c.isotropic.stress_tolerance;
   eq.max_steps = c.isotropic.max_steps;
   StageReport r = equilibrate(s, "isotropic", eq);

@@ -96,8 +96,13 @@ void read_preparation(io::TomlSection& t, PreparationConfig& p) {
                                {"Pa", "vertical stress of the stage after the layers"});
   p.equilibrium_ratio = t.number("equilibrium_ratio", p.equilibrium_ratio, io::positive(),
                                  {"-", "equilibrium: mean unbalanced / mean contact force below this"});
+  p.equilibrium_motion =
+      t.number("equilibrium_motion", p.equilibrium_motion, io::positive(),
+               {"-", "and mean particle motion per step / mean diameter below this"});
   p.equilibrium_max_steps = t.integer("equilibrium_max_steps", p.equilibrium_max_steps, 1, 1L << 40,
                                       {"-", "step limit of each equilibrium phase"});
+  p.relaxation = t.string("relaxation", p.relaxation, {"fire", "damping"},
+                          {"", "preparation dynamics: FIRE minimisation, or local damping"});
   t.finish();
 }
 
@@ -107,6 +112,8 @@ void read_isotropic(io::TomlSection& t, IsotropicConfig& c) {
                                 {"-", "done when every wall stress is within this of sigma3"});
   c.equilibrium_ratio = t.number("equilibrium_ratio", c.equilibrium_ratio, io::positive(),
                                  {"-", "and the unbalanced-force ratio is below this"});
+  c.equilibrium_motion = t.number("equilibrium_motion", c.equilibrium_motion, io::positive(),
+                                  {"-", "and mean particle motion per step / mean diameter below this"});
   c.max_steps = t.integer("max_steps", c.max_steps, 1, 1L << 40, {"-", "step limit of the stage"});
   t.finish();
 }

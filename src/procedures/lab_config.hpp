@@ -36,16 +36,19 @@ struct PreparationConfig {
   std::vector<double> void_ratios;       // target e after each layer (its size = the layer count)
   double mu = 0.0;                       // friction during preparation [-]
   double generation_solid_fraction = 0.3;  // each new layer is generated at this solid fraction
-  double compaction_strain_rate = 1e-3;  // top-wall speed / current height while compacting [1/s]
+  double compaction_strain_rate = 1e-2;  // top-wall speed / current height while compacting [1/s]
   double vertical_stress = 50e3;         // the vertical stage after the layers [Pa]
   double equilibrium_ratio = 1e-2;       // unbalanced-force ratio for equilibrium [-]
+  double equilibrium_motion = 1e-6;      // and mean particle motion per step / d̄ below this [-]
   long equilibrium_max_steps = 200000;   // per equilibrium phase
+  std::string relaxation = "fire";       // how the preparation relaxes: "fire" or "damping"
 };
 
 struct IsotropicConfig {
   double sigma3 = 100e3;             // [Pa]
   double stress_tolerance = 0.01;    // |σ − σ3|/σ3 on every wall [-]
   double equilibrium_ratio = 1e-2;   // unbalanced-force ratio [-]
+  double equilibrium_motion = 1e-6;  // mean particle motion per step / d̄ [-]
   long max_steps = 400000;
 };
 

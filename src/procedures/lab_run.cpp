@@ -193,6 +193,12 @@ io::JsonObject stage_json(const StageReport& r) {
   o.set("steps", static_cast<long>(r.steps));
   o.set("wall_clock_s", r.wall_seconds);
   o.set("converged", r.converged);
+  if (!r.ended.empty()) o.set("ended", r.ended);
+  if (!r.criteria.empty()) o.set("criteria", r.criteria);
+  if (!r.compaction_ended.empty()) {
+    o.set("compaction_steps", static_cast<long>(r.compaction_steps));
+    o.set("compaction_ended", r.compaction_ended);
+  }
   o.set("detail", r.detail);
   return o;
 }
@@ -296,7 +302,11 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
     }
   } else {
     s.set_simulation(engine::Simulation::restore(opt.from_state));
-    s.reports.push_back(StageReport{"restored", 0, 0.0, true, "from " + opt.from_state});
+    StageReport restored;
+    restored.name = "restored";
+    restored.ended = "at once";
+    restored.detail = "from " + opt.from_state;
+    s.reports.push_back(restored);
   }
   if (start_stage != "isotropic") {
     assign_test_model(s);

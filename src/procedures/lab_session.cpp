@@ -63,4 +63,13 @@ engine::SimulationConfig engine_config(const LabConfig& cfg, const contact::Mode
   return e;
 }
 
+engine::SimulationConfig preparation_engine_config(const LabConfig& cfg) {
+  engine::SimulationConfig e = engine_config(cfg, preparation_model(cfg));
+  if (cfg.preparation.relaxation == "fire") {
+    e.local_damping = 0.0;
+    e.fire.enabled = true;
+  }
+  return e;
+}
+
 }  // namespace granlab::procedures

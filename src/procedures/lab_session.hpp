@@ -22,6 +22,10 @@ struct StageReport {
   double wall_seconds = 0.0;
   bool converged = true;   // reached its criterion (false: stopped at its step limit)
   std::string detail;      // e.g. the final ratio and stress error
+  std::string ended;       // why it ended: "criteria", "step limit", "at once", "strain", ...
+  std::string criteria;    // the criteria it was judged by
+  std::int64_t compaction_steps = 0;  // UCM layers: steps of the wall compaction (the rest relax)
+  std::string compaction_ended;       // UCM layers: "target" or "jammed"
 };
 
 class LabSession {
@@ -65,5 +69,8 @@ contact::ModelParams preparation_model(const LabConfig& cfg);
 
 // The engine settings of a test.
 engine::SimulationConfig engine_config(const LabConfig& cfg, const contact::ModelParams& model);
+// The engine settings of the preparation: the preparation model, and its relaxation
+// (preparation.relaxation: "fire" = FIRE with no local damping, "damping" = the test's α).
+engine::SimulationConfig preparation_engine_config(const LabConfig& cfg);
 
 }  // namespace granlab::procedures

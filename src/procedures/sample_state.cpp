@@ -72,6 +72,22 @@ double unbalanced_ratio(const engine::Simulation& sim) {
   return measurements::unbalanced_force_ratio(sim.particles().force, forces);
 }
 
+double equilibrium_ratio(const engine::Simulation& sim, double stress_scale_Pa) {
+  std::vector<Vec3> forces;
+  pair_views(sim, &forces);
+  const double d = mean_diameter(sim);
+  return measurements::unbalanced_force_ratio(sim.particles().force, forces,
+                                              stress_scale_Pa * d * d);
+}
+
+double motion_per_step(const engine::Simulation& sim) {
+  const auto& P = sim.particles();
+  if (P.size() == 0) return 0.0;
+  double s = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) s += norm(P.v[i]) + P.radius[i] * norm(P.w[i]);
+  return s / static_cast<double>(P.size()) * sim.config().dt / mean_diameter(sim);
+}
+
 double mean_diameter(const engine::Simulation& sim) {
   const auto& r = sim.particles().radius;
   double s = 0.0;

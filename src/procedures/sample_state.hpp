@@ -49,6 +49,12 @@ measurements::WallForces wall_forces(const engine::Simulation& sim);
 double servo_error(const engine::Simulation& sim);
 // Unbalanced-force ratio over all particles and contacts (sphere–sphere and sphere–wall).
 double unbalanced_ratio(const engine::Simulation& sim);
+// The ratio by which equilibrium is judged: mean unbalanced force / max(mean contact force,
+// σ d̄²), σ [Pa] the stress scale of the stage (measurements::unbalanced_force_ratio).
+double equilibrium_ratio(const engine::Simulation& sim, double stress_scale_Pa);
+// How far the particles move per step, relative to their size: the mean over particles of
+// (|v| + r |ω|) Δt / d̄ [-]. Zero only when nothing moves, whatever the forces.
+double motion_per_step(const engine::Simulation& sim);
 // The current sphere–sphere contacts as the measurements see them.
 std::vector<measurements::ContactView> contact_views(const engine::Simulation& sim);
 // Mean particle diameter [m].

@@ -89,6 +89,8 @@ void shear_stage(LabSession& s) {
   r.name = "shear";
   r.steps = sim.step_count() - step0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.ended = "final strain";
+  r.criteria = fmt::format("eps_1 = {:g}", S.final_strain);
   r.detail = fmt::format("{} to eps_1 = {:.3f} at {:.3e} 1/s", S.test, S.final_strain,
                          S.strain_rate);
   s.reports.push_back(r);

@@ -10,11 +10,17 @@
 
 namespace granlab::procedures {
 
-// Equilibrium: the unbalanced-force ratio below `ratio` and, when stress_tolerance > 0, every
+// Equilibrium: the unbalanced-force ratio (equilibrium_ratio: relative to the mean contact
+// force, or to the force scale σ d̄² of the stage's stress_scale when the contacts carry less)
+// below `ratio`, the particles' motion per step
+// (motion_per_step) below `motion` (an assembly with few or no contacts has no forces to
+// unbalance, but is at rest only when nothing moves) and, when stress_tolerance > 0, every
 // servo-controlled wall within stress_tolerance of its target; checked every check_every
 // steps; at most max_steps.
 struct EquilibriumCriteria {
   double ratio = 1e-2;
+  double stress_scale = 0.0;  // [Pa], > 0
+  double motion = 1e-6;
   double stress_tolerance = 0.0;
   std::int64_t max_steps = 200000;
   std::int64_t check_every = 100;

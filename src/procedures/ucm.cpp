@@ -20,11 +20,13 @@ double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r
 
 // Move the top wall down to `target` [m] at the strain rate `rate` of the current height, but
 // never pressing harder than `max_stress` [Pa]: the wall is servo-controlled to max_stress with
-// its speed capped at rate × height. The particles are heavy (density scaling), so a moving
-// wall meets a dynamic resistance of order ρ c v (c: the wave speed of the packing); the servo
-// slows the wall down as that resistance builds up. The last step lands on the target. When
-// the wall has moved less than 1e-4 of the height in `window` steps while pressing at nearly
-// max_stress, the assembly has jammed looser than the target (returns false).
+// its speed capped at rate × height, its gain from the assembly's measured response (a loose
+// assembly is soft: the wall runs at the cap). The particles follow the wall affinely
+// (Simulation::set_affine_axis), so the whole assembly is compressed homogeneously and the
+// heavy (density-scaled) particles put up no dynamic resistance of their own. The last step
+// lands on the target. When the wall, pressing at nearly max_stress, advances less than 1 % of
+// its free path (rate × height × time) in `window` steps, the assembly holds the stress and
+// only creeps: it has jammed looser than the target (returns false).
 bool compact_to(LabSession& s, const std::string& stage, double target, double rate,
                 double max_stress, double relaxation, std::int64_t window) {
   engine::Simulation& sim = s.sim();
@@ -34,6 +36,7 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
   const std::int64_t chunk = 20;
   double window_start_pos = start;
   std::int64_t window_steps = 0;
+  sim.set_affine_axis(2);  // the whole assembly compressed with the wall (quasi-static)
   while (true) {
     const double top = sim.wall(WallId::z_hi).position;
     const double v_cap = rate * (top - bottom);  // [m/s]
@@ -42,13 +45,17 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
       s.advance(stage, 1);
       break;
     }
-    sim.set_wall_servo(WallId::z_hi, max_stress, walls::ServoSettings{relaxation, v_cap});
+    sim.set_wall_servo(WallId::z_hi, max_stress, walls::ServoSettings{relaxation, v_cap, true});
     s.advance(stage, chunk);
     window_steps += chunk;
     if (window_steps >= window) {
       const double moved = window_start_pos - sim.wall(WallId::z_hi).position;
-      if (moved < 1e-4 * (top - bottom) && sim.wall_stress(WallId::z_hi) > 0.9 * max_stress) {
+      // Jammed: pressing at nearly the cap, the wall advances at less than 1 % of its free
+      // speed (the assembly holds the stress and only creeps).
+      const double free_path = v_cap * dt * static_cast<double>(window_steps);
+      if (moved < 0.01 * free_path && sim.wall_stress(WallId::z_hi) > 0.9 * max_stress) {
         sim.set_wall_fixed(WallId::z_hi);
+        sim.set_affine_axis(-1);
         return false;
       }
       window_start_pos = sim.wall(WallId::z_hi).position;
@@ -62,6 +69,7 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
                                 sim.wall_stress(WallId::z_hi) / 1e3));
   }
   sim.set_wall_fixed(WallId::z_hi);
+  sim.set_affine_axis(-1);
   return true;
 }
 
@@ -118,8 +126,7 @@ void prepare_ucm(LabSession& s) {
       for (std::size_t q = 0; q < count; ++q)
         ps.add_particle(pos[q], layer_r[q], A.density, static_cast<int>(k + 1));
       Box box{Vec3{0, 0, 0}, Vec3{Lx, Ly, base + height}, {false, false, false}};
-      s.set_simulation(engine::Simulation(std::move(ps), box,
-                                          engine_config(c, preparation_model(c))));
+      s.set_simulation(engine::Simulation(std::move(ps), box, preparation_engine_config(c)));
     } else {
       engine::Simulation& sim = s.sim();
       sim.set_wall_position(WallId::z_hi, base + height);
@@ -134,24 +141,33 @@ void prepare_ucm(LabSession& s) {
     // Compress the whole assembly to the layer's target void ratio, then equilibrium.
     const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
     const double top = s.sim().wall(WallId::z_hi).position;
+    std::string compaction_ended = "target";
     if (target_top < top) {
       if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
-                      c.engine.servo_relaxation, 2000))
+                      c.engine.servo_relaxation, 2000)) {
+        compaction_ended = "jammed";
         s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
                            "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
                            "Pa, stopped moving); compaction stopped there",
                            stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
                            P.void_ratios[k], P.vertical_stress));
+      }
     } else {
+      compaction_ended = "generated below the target";
       s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
                          "compacted",
                          stage, top * Lx * Ly / solids - 1.0, P.void_ratios[k]));
     }
+    const std::int64_t compaction_steps = s.sim().step_count() - step0;
     EquilibriumCriteria eq;
     eq.ratio = P.equilibrium_ratio;
+    eq.stress_scale = P.vertical_stress;
+    eq.motion = P.equilibrium_motion;
     eq.max_steps = P.equilibrium_max_steps;
     StageReport r = equilibrate(s, stage, eq);
     r.steps = s.sim().step_count() - step0;
+    r.compaction_steps = compaction_steps;
+    r.compaction_ended = compaction_ended;
     r.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.detail = fmt::format("e = {:.4f} (target {:.4f}); {}",

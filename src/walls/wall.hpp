@@ -22,6 +22,10 @@ enum class WallMode { fixed, velocity, servo };
 struct ServoSettings {
   double relaxation = 0.5;  // α_relax: fraction of the stress error removed per step [-]
   double max_speed = 0.0;   // speed cap [m/s]; 0 = engine default (0.01 r_min / Δt)
+  // The stiffness k of the gain: false = Σ K_n of the wall's contacts (PFC; an upper bound of
+  // the assembly's response, so the wall is slow where the assembly is loose); true = the
+  // response measured over the last steps (Wall::response_stiffness), at most Σ K_n.
+  bool measured_stiffness = false;
 };
 
 struct Wall {
@@ -35,6 +39,10 @@ struct Wall {
   // Measured at the end of each step:
   Vec3 force;                   // total force this wall exerts on the particles [N]
   double contact_stiffness = 0.0;  // Σ K_n of its current contacts [N/m]
+  // Secant stiffness of the assembly's response to the wall's moves: the change of its normal
+  // force per unit inward displacement, taken at once when it rises and relaxed by a tenth
+  // per step when it falls (≥ 0) [N/m].
+  double response_stiffness = 0.0;
   int contacts = 0;             // number of current contacts
   double work = 0.0;            // boundary work done on the particles, Σ F·Δu (trapezoidal) [J]
 
