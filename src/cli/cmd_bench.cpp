@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "cli/commands.hpp"
+#include "cli/omp_wait.hpp"
 #include "core/box.hpp"
 #include "engine/simulation.hpp"
 #include "io/packing.hpp"
@@ -50,31 +51,6 @@ contact::ModelParams bench_model() {
   m.rolling = true;
   m.twisting = true;
   return m;
-}
-
-// OpenMP threads that wait at a barrier should sleep, not spin: on a shared machine a spinning
-// thread steals the core from the thread everybody waits for (measured, 2 threads, load ~6:
-// 500 steps 3.7–15 s spinning vs 1.9–2.7 s passive; 1 thread is unaffected). libgomp reads
-// OMP_WAIT_POLICY when it starts, so when the caller has not chosen one, re-execute this
-// process once with OMP_WAIT_POLICY=passive (same arguments, from /proc/self/cmdline).
-void prefer_passive_waiting(int threads) {
-  if (threads < 2 || std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<std::string> args;
-  for (std::size_t a = 0; a < all.size();) {
-    const std::size_t z = all.find('\0', a);
-    args.push_back(all.substr(a, z == std::string::npos ? std::string::npos : z - a));
-    if (z == std::string::npos) break;
-    a = z + 1;
-  }
-  if (args.empty()) return;
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
-  std::fflush(nullptr);
-  execv("/proc/self/exe", argv.data());  // returns only on failure: then run as we are
 }
 
 void run_bench(const BenchOptions& o) {

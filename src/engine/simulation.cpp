@@ -1,6 +1,8 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <omp.h>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -73,7 +75,28 @@ void Simulation::init_walls() {
 }
 
 void Simulation::step(std::int64_t n) {
-  for (std::int64_t s = 0; s < n; ++s) step_once();
+  if (!governor_) {
+    for (std::int64_t s = 0; s < n; ++s) step_once();
+    return;
+  }
+  // Thread-count governor (thread_governor.hpp): the same bits at any count.
+  while (n > 0) {
+    const ThreadGovernor::Chunk c = governor_->next(n);
+    omp_set_num_threads(c.threads);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::int64_t s = 0; s < c.steps; ++s) step_once();
+    governor_->done(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    n -= c.steps;
+  }
+  omp_set_num_threads(governor_->max_threads());
+}
+
+void Simulation::set_thread_governor(int max_threads) {
+  if (max_threads <= 1) {
+    governor_.reset();
+    return;
+  }
+  governor_ = std::make_shared<ThreadGovernor>(max_threads);
 }
 
 void Simulation::add_particles(const std::vector<NewParticle>& add) {

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "engine/contact_view.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/particles.hpp"
+#include "engine/thread_governor.hpp"
 #include "integration/critical_timestep.hpp"
 #include "neighbour/displacement.hpp"
 #include "walls/wall.hpp"
@@ -44,6 +46,10 @@ class Simulation {
 
   // Advance n steps. Throws granlab::Error naming the step and particle id on a blow-up.
   void step(std::int64_t n = 1);
+  // Up to max_threads OpenMP threads, each stretch of steps with whichever of one thread and
+  // max_threads was faster in the last short timed trial (thread_governor.hpp); ≤ 1: off (the
+  // steps run with the caller's OpenMP setting). Results do not depend on it.
+  void set_thread_governor(int max_threads);
 
   // --- particles -----------------------------------------------------------------------------
   struct NewParticle {
@@ -189,6 +195,7 @@ class Simulation {
   std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
   FireState fire_;
   int affine_axis_ = -1;
+  std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
   std::function<void(const std::string&)> warn_;
   bool warned_dt_ = false;
 };

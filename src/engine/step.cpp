@@ -96,6 +96,17 @@ void Simulation::gather_damp_kick(bool kick) {
   const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
   std::vector<DampingWork>& work = damping_work_;
   work.assign(cfg_.ledger ? blocks : 0, DampingWork{});
+  // Raw pointers: the stores through them cannot alias the vectors' own bookkeeping.
+  Vec3* const force_out = P_.force.data();
+  Vec3* const torque_out = P_.torque.data();
+  Vec3* const fd_io = P_.damping_force.data();
+  Vec3* const md_io = P_.damping_torque.data();
+  Vec3* const v = P_.v.data();
+  Vec3* const w = P_.w.data();
+  const double* const mass = P_.mass.data();
+  const double* const inv_mass = P_.inv_mass.data();
+  const double* const inv_inertia = P_.inv_inertia.data();
+  DampingWork* const work_out = work.data();
   auto pass = [&]<bool Damped, bool Ledger>() {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::size_t b = 0; b < blocks; ++b) {
@@ -104,27 +115,25 @@ void Simulation::gather_damp_kick(bool kick) {
       for (std::size_t p = b * kParticleBlock; p < end; ++p) {
         Vec3 f, m;
         sum_contact_forces(p, f, m);
-        const Vec3 force = f + g * P_.mass[p];
-        P_.force[p] = force;
-        P_.torque[p] = m;
+        const Vec3 force = f + g * mass[p];
+        force_out[p] = force;
+        torque_out[p] = m;
         Vec3 f_total = force, m_total = m;
+        const Vec3 vp = v[p], wp = w[p];
         if constexpr (Damped) {
-          const Vec3 fd = integration::local_damping(force, P_.v[p], alpha);
-          const Vec3 md = integration::local_damping(m, P_.w[p], alpha);
+          const Vec3 fd = integration::local_damping(force, vp, alpha);
+          const Vec3 md = integration::local_damping(m, wp, alpha);
           if constexpr (Ledger)
-            sum.dissipated += -0.5 * (dot(P_.damping_force[p] + fd, P_.v[p]) +
-                                      dot(P_.damping_torque[p] + md, P_.w[p])) * dt;
-          P_.damping_force[p] = fd;
-          P_.damping_torque[p] = md;
+            sum.dissipated += -0.5 * (dot(fd_io[p] + fd, vp) + dot(md_io[p] + md, wp)) * dt;
+          fd_io[p] = fd;
+          md_io[p] = md;
           f_total = force + fd;
           m_total = m + md;
         }
-        if constexpr (Ledger) sum.gravity += dot(g * P_.mass[p], P_.v[p]) * dt;
-        if (kick)
-          integration::kick_one(P_.v[p], P_.w[p], f_total, m_total, P_.inv_mass[p],
-                                P_.inv_inertia[p], h);
+        if constexpr (Ledger) sum.gravity += dot(g * mass[p], vp) * dt;
+        if (kick) integration::kick_one(v[p], w[p], f_total, m_total, inv_mass[p], inv_inertia[p], h);
       }
-      if constexpr (Ledger) work[b] = sum;
+      if constexpr (Ledger) work_out[b] = sum;
     }
   };
   // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the
@@ -138,9 +147,9 @@ void Simulation::gather_damp_kick(bool kick) {
   sum_wall_forces();
   if (cfg_.ledger && step_ > 0) {  // the setup evaluation moves nothing
     DampingWork total;
-    for (const DampingWork& w : work) {
-      total.dissipated += w.dissipated;
-      total.gravity += w.gravity;
+    for (const DampingWork& part : work) {
+      total.dissipated += part.dissipated;
+      total.gravity += part.gravity;
     }
     ledger_.local_damping += total.dissipated;
     ledger_.gravity_work += total.gravity;

@@ -1,5 +1,7 @@
 #include "procedures/lab_session.hpp"
 
+#include <omp.h>
+
 #include "core/error.hpp"
 
 namespace granlab::procedures {
@@ -18,6 +20,8 @@ const engine::Simulation& LabSession::sim() const {
 void LabSession::set_simulation(engine::Simulation s) {
   sim_ = std::make_unique<engine::Simulation>(std::move(s));
   sim_->set_warning_handler([this](const std::string& m) { warn(m); });
+  // Never slower than one thread on a shared machine (engine/thread_governor.hpp).
+  sim_->set_thread_governor(omp_get_max_threads());
 }
 
 void LabSession::advance(const std::string& stage, std::int64_t n) {
