@@ -20,8 +20,11 @@
 #include "cli/commands.hpp"
 #include "cli/omp_wait.hpp"
 #include "core/box.hpp"
+#include "core/error.hpp"
 #include "engine/simulation.hpp"
 #include "io/packing.hpp"
+#include "procedures/lab_bench.hpp"
+#include "procedures/lab_config.hpp"
 
 namespace granlab::cli {
 
@@ -29,6 +32,7 @@ namespace {
 
 struct BenchOptions {
   std::string packing;
+  std::string lab_state, lab_config;
   std::int64_t steps = 2000;
   int threads = 1;
 };
@@ -53,7 +57,32 @@ contact::ModelParams bench_model() {
   return m;
 }
 
+// The lab benchmark: the shear stage from a saved isotropic state; one BENCH line.
+void run_lab_bench(const BenchOptions& o) {
+  procedures::LabConfig cfg = o.lab_config.empty()
+                                  ? procedures::default_lab_config()
+                                  : procedures::read_lab_config_file(o.lab_config);
+  if (o.lab_config.empty()) cfg.shear.strain_rate = 1.667e-4;  // the examples' 10x rate
+  prefer_passive_waiting(o.threads);
+  omp_set_num_threads(o.threads);
+  const procedures::LabBenchResult r = procedures::lab_benchmark(cfg, o.lab_state, o.steps);
+  const engine::PhaseTimes& t = r.phases;
+  const double rows = std::max(0.0, r.loop_s - t.total());
+  auto share = [&](double x) { return 100.0 * x / r.loop_s; };
+  std::printf(
+      "BENCH code=granlab-lab N=%zu steps=%lld loop_s=%.3f contacts=%.0f ns_per_contact_step=%.1f "
+      "ns_per_particle_step=%.1f neigh_builds=%lld threads=%d phases_pct: integrate=%.1f "
+      "walls=%.1f neighbours=%.1f contacts=%.1f forces=%.1f measure=%.1f rows=%.1f\n",
+      r.particles, static_cast<long long>(r.steps), r.loop_s, r.mean_contacts,
+      r.loop_s / static_cast<double>(r.steps) / std::max(1.0, r.mean_contacts) * 1e9,
+      r.loop_s / static_cast<double>(r.steps) / static_cast<double>(r.particles) * 1e9,
+      static_cast<long long>(r.neighbour_builds), r.threads, share(t.integrate), share(t.walls),
+      share(t.neighbours), share(t.contacts), share(t.forces), share(t.measure), share(rows));
+  std::fflush(stdout);
+}
+
 void run_bench(const BenchOptions& o) {
+  if (!o.lab_state.empty()) return run_lab_bench(o);
   prefer_passive_waiting(o.threads);
   omp_set_num_threads(o.threads);
   const io::Packing pk = io::read_packing(o.packing);
@@ -105,11 +134,22 @@ void add_bench_command(CLI::App& app, int& status) {
   auto opts = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Run the shared static-packing DEM benchmark "
                                               "(shared/bench/README.md) and print its BENCH line");
-  cmd->add_option("--packing", opts->packing, "packing file (Lx Ly Lz, then x y z R per line)")
-      ->required();
+  auto* packing = cmd->add_option("--packing", opts->packing,
+                                  "packing file (Lx Ly Lz, then x y z R per line)");
+  auto* lab = cmd->add_option("--lab", opts->lab_state,
+                              "instead: the lab benchmark, shearing this isotropic.state "
+                              "(docs/benchmark.md)");
+  cmd->add_option("--config", opts->lab_config,
+                  "with --lab: the test config whose shear settings to use (default: the "
+                  "default test at 10x the paper's rate)")
+      ->needs(lab);
+  packing->excludes(lab);
   cmd->add_option("--steps", opts->steps, "number of timed steps")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", opts->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   cmd->callback([opts, &status] {
+    if (opts->packing.empty() && opts->lab_state.empty())
+      throw Error("bench: give --packing FILE (the static-packing benchmark) or --lab "
+                  "STATE (the lab benchmark)");
     run_bench(*opts);
     status = 0;
   });

@@ -30,6 +30,7 @@
 #include "engine/contact_view.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/particles.hpp"
+#include "engine/phase_times.hpp"
 #include "engine/thread_governor.hpp"
 #include "integration/critical_timestep.hpp"
 #include "neighbour/displacement.hpp"
@@ -50,6 +51,9 @@ class Simulation {
   // max_threads was faster in the last short timed trial (thread_governor.hpp); ≤ 1: off (the
   // steps run with the caller's OpenMP setting). Results do not depend on it.
   void set_thread_governor(int max_threads);
+  // Time each phase of the step from now on (true; the sums restart) or stop timing (false).
+  void set_phase_timing(bool on) { phase_times_ = on ? std::make_shared<PhaseTimes>() : nullptr; }
+  PhaseTimes phase_times() const { return phase_times_ ? *phase_times_ : PhaseTimes{}; }
 
   // --- particles -----------------------------------------------------------------------------
   struct NewParticle {
@@ -196,6 +200,7 @@ class Simulation {
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
+  std::shared_ptr<PhaseTimes> phase_times_;   // when timing the phases (not saved)
   std::function<void(const std::string&)> warn_;
   bool warned_dt_ = false;
 };

@@ -13,13 +13,20 @@ namespace granlab::engine {
 
 void Simulation::step_once() {
   ++step_;
+  PhaseClock clock(phase_times_.get());  // per-phase wall time, when asked for (phase_times.hpp)
   integrate_first_half();   // v += a Δt/2, x += v Δt (forces of the previous step)
+  clock.lap(&PhaseTimes::integrate);
   move_walls();             // wall velocities (fixed / prescribed / servo), positions, box
+  clock.lap(&PhaseTimes::walls);
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
+  clock.lap(&PhaseTimes::neighbours);
   evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
+  clock.lap(&PhaseTimes::contacts);
   gather_damp_kick(true);   // per-particle sums in fixed id order, local damping, v += a Δt/2
   if (cfg_.fire.enabled) relax_fire();  // FIRE: velocities turned towards the forces, or zeroed
+  clock.lap(&PhaseTimes::forces);
   measure();                // boundary work; the ledger's dissipation
+  clock.lap(&PhaseTimes::measure);
 }
 
 // v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), and the blow-up test, in

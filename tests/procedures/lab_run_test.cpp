@@ -96,6 +96,18 @@ void check_run_folder(const fs::path& dir) {
                           "share_D_visc", "share_elastic", "max_balance_error", "max_servo_error",
                           "inertial_number_min", "inertial_number_max", "wall_clock_s", "steps"})
     EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  // every stage says why it ended and by which criteria
+  for (const char* stage : {"layer1", "layer2", "layer3", "vertical", "isotropic", "shear"}) {
+    const auto at = summary.find(std::string("\"") + stage + "\": {");
+    ASSERT_NE(at, std::string::npos) << stage;
+    const std::string block = summary.substr(at, summary.find('}', at) - at);
+    EXPECT_NE(block.find("\"ended\": "), std::string::npos) << stage << block;
+    EXPECT_NE(block.find("\"criteria\": "), std::string::npos) << stage << block;
+    EXPECT_EQ(block.find("\"ended\": \"step limit\""), std::string::npos) << stage << block;
+    if (std::string(stage).rfind("layer", 0) == 0) {
+      EXPECT_NE(block.find("\"compaction_ended\": \"target\""), std::string::npos) << block;
+    }
+  }
   // the resolved config reads back as a config
   EXPECT_NO_THROW(read_lab_config_file((dir / "config.resolved.toml").string()));
   // the void ratio before shearing beside its target; the warning exactly when off by > 0.01
@@ -211,6 +223,48 @@ TEST(SmallLab, PrepareShearRestartAndPlaneStrain) {
   check_resume(dir);
   check_psc(dir);
   check_refuses_overwrite(dir);
+}
+
+// The last history row of a stage.
+std::size_t last_row(const History& h, const std::string& stage) {
+  const auto rows = h.stage(stage);
+  if (rows.empty()) throw std::runtime_error("no rows of stage " + stage);
+  return rows.back();
+}
+
+TEST(SmallLab, FireReachesTheStateOfTheDampedDynamicsItReplaces) {
+  // The tiny lab prepared twice, relaxed by FIRE (the default) and by the local damping of the
+  // test, both given room to meet the criteria: after the 50 kPa stage both have the same void
+  // ratio, coordination number and wall stresses within the stated tolerances. The layers end
+  // on the same targets, so the packings differ only by how they relaxed. The 50 kPa stage
+  // compacts these loose layers to their jamming point, and the jamming point of frictionless
+  // spheres depends on the protocol by about 1 % in solid fraction (0.03 in e); measured:
+  // e 0.796 (FIRE) and 0.822 (damped), CN 4.65 and 4.67, lateral stresses within 17 %.
+  auto prepare = [](const std::string& relaxation) {
+    std::string text = granlab::testing::tiny_lab_config("ctc", "0.01", "snapshot_strains = []\nfigures = false\n");
+    text.replace(text.find("[preparation]\n"), 14, "[preparation]\nrelaxation = \"" + relaxation + "\"\n");
+    // room for the damped dynamics to reach the criteria too
+    text.replace(text.find("equilibrium_max_steps = 20000"), 29, "equilibrium_max_steps = 150000");
+    const fs::path dir = granlab::testing::scratch_dir("lab_relax_" + relaxation);
+    RunOptions o;
+    o.out_dir = dir.string();
+    o.progress = false;
+    o.stop_after = "prepared";
+    run_lab(read_lab_config_text(text, relaxation + ".toml"), o);
+    return read_history(dir / "history.csv");
+  };
+  const History fire = prepare("fire"), damped = prepare("damping");
+  const std::size_t f = last_row(fire, "vertical"), d = last_row(damped, "vertical");
+  EXPECT_NEAR(fire.num(f, "e"), damped.num(d, "e"), 0.03);
+  EXPECT_NEAR(fire.num(f, "CN"), damped.num(d, "CN"), 0.2);
+  // the vertical stage holds 50 kPa within isotropic.stress_tolerance (1 %) either way
+  EXPECT_NEAR(fire.num(f, "sigma_1"), 50e3, 500.0);
+  EXPECT_NEAR(damped.num(d, "sigma_1"), 50e3, 500.0);
+  // the lateral stresses of the fixed walls (K0 about 1 for frictionless spheres) within 20 %
+  for (const char* s : {"sigma_2", "sigma_3"})
+    EXPECT_NEAR(fire.num(f, s), damped.num(d, s), 0.2 * damped.num(d, s)) << s;
+  // and FIRE gets there in fewer steps
+  EXPECT_LT(std::stod(fire.rows[f][fire.col("step")]), std::stod(damped.rows[d][damped.col("step")]));
 }
 
 TEST(VoidRatioWarning, OnlyBeyondTheToleranceAndNamingBothValues) {
