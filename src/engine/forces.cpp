@@ -13,6 +13,7 @@
 #include "contact/pack4.hpp"
 #include "contact/params.hpp"
 #include "core/pack4.hpp"
+#include "engine/reduction.hpp"
 #include "engine/simulation.hpp"
 
 namespace granlab::engine {
@@ -216,14 +217,33 @@ void Simulation::evaluate_pairs(double dt_eval) {
                           t.i.data(),       t.j.data(),       t.active.data(),  t.flags.data(),
                           t.params.data(),  t.hot.data(),    t.state.data(),   t.out.data(),     t.dissipation.data(),
                           cfg_.model,       box_,             dt_eval,          cfg_.max_overlap_fraction};
+  // The table in the ledger's reduction blocks (reduction.hpp); with the ledger, each block's
+  // dissipation is summed right after the block is evaluated, while it is in cache, in index
+  // order: the same bits as a block_sum over the table afterwards.
+  const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
+  std::vector<contact::Dissipation>& sums = pair_dissipation_blocks_;
+  if constexpr (Ledger) sums.assign(blocks, contact::Dissipation{});
+  const std::uint8_t* const active = t.active.data();
+  const contact::Dissipation* const diss = t.dissipation.data();
+  contact::Dissipation* const sums_out = sums.data();
   int bad = 0;
 #pragma omp parallel reduction(| : bad) if (n >= parallel_min_items())
   {
-    // This thread's contiguous share (each pair is independent: any split gives the same bits).
+    // This thread's contiguous share of whole blocks (each pair is independent: any split
+    // gives the same bits).
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t begin = n * me / threads, end = n * (me + 1) / threads;
-    bad |= pair_range<Ledger, Dashpots>(arrays, begin, end) ? 1 : 0;
+    const std::size_t b_begin = blocks * me / threads, b_end = blocks * (me + 1) / threads;
+    for (std::size_t b = b_begin; b < b_end; ++b) {
+      const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
+      bad |= pair_range<Ledger, Dashpots>(arrays, begin, end) ? 1 : 0;
+      if constexpr (Ledger) {
+        contact::Dissipation sum{};
+        for (std::size_t k = begin; k < end; ++k)
+          sum += active[k] ? diss[k] : contact::Dissipation{};
+        sums_out[b] = sum;
+      }
+    }
   }
   overlap_blown_ = overlap_blown_ || bad != 0;
 }

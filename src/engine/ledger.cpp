@@ -73,9 +73,9 @@ void Simulation::compute_ledger_state() const {
 
 void Simulation::accumulate_dissipation() {
   using contact::Dissipation;
-  const Dissipation pairs = block_sum<Dissipation>(pairs_.size(), [&](std::size_t k) {
-    return pairs_.active[k] ? pairs_.dissipation[k] : Dissipation{};
-  });
+  // The pairs' blocks were summed by evaluate_pairs (forces.cpp), in block order here.
+  Dissipation pairs{};
+  for (const Dissipation& b : pair_dissipation_blocks_) pairs += b;
   const Dissipation wall = block_sum<Dissipation>(wall_contacts_.size(), [&](std::size_t k) {
     return wall_contacts_.active[k] ? wall_contacts_.dissipation[k] : Dissipation{};
   });

@@ -197,6 +197,7 @@ class Simulation {
     double gravity = 0.0;     // W_g of one block of particles this step [J]
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
+  std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of evaluate_pairs
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
