@@ -70,10 +70,11 @@ void run_lab_bench(const BenchOptions& o) {
   const double rows = std::max(0.0, r.loop_s - t.total());
   auto share = [&](double x) { return 100.0 * x / r.loop_s; };
   std::printf(
-      "BENCH code=granlab-lab N=%zu steps=%lld loop_s=%.3f contacts=%.0f ns_per_contact_step=%.1f "
+      "BENCH code=granlab-lab N=%zu steps=%lld loop_s=%.3f contacts=%.0f candidates=%.0f "
+      "ns_per_contact_step=%.1f "
       "ns_per_particle_step=%.1f neigh_builds=%lld threads=%d phases_pct: integrate=%.1f "
       "walls=%.1f neighbours=%.1f contacts=%.1f forces=%.1f measure=%.1f rows=%.1f\n",
-      r.particles, static_cast<long long>(r.steps), r.loop_s, r.mean_contacts,
+      r.particles, static_cast<long long>(r.steps), r.loop_s, r.mean_contacts, r.candidate_pairs,
       r.loop_s / static_cast<double>(r.steps) / std::max(1.0, r.mean_contacts) * 1e9,
       r.loop_s / static_cast<double>(r.steps) / static_cast<double>(r.particles) * 1e9,
       static_cast<long long>(r.neighbour_builds), r.threads, share(t.integrate), share(t.walls),

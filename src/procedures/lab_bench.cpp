@@ -35,6 +35,7 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   r.steps = sim.step_count() - step0;
   r.mean_contacts = 0.5 * (contacts0 + static_cast<double>(sim.contact_count()));
   r.neighbour_builds = sim.neighbour_builds() - builds0;
+  r.candidate_pairs = static_cast<double>(sim.candidate_pairs());
   r.phases = sim.phase_times();
   return r;
 }
