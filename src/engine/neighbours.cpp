@@ -12,8 +12,9 @@ namespace granlab::engine {
 void Simulation::rebuild_neighbours(bool allow_sort, bool sort_now) {
   const std::vector<ContactRecord> pair_history = pairs_.records(P_.id);
   const std::vector<ContactRecord> wall_history = wall_contacts_.records(P_.id);
-  const bool due = allow_sort && builds_ % std::max(cfg_.sort_every, 1) == 0;
-  if (cfg_.sort_every > 0 && (due || sort_now) && P_.size() > 1) {
+  const bool sort = cfg_.sort_every > 0 && P_.size() > 1 &&
+                    (sort_now || (allow_sort && builds_ % cfg_.sort_every == 0));
+  if (sort) {
     const double r_max = *std::max_element(P_.radius.begin(), P_.radius.end());
     const auto order = neighbour::morton_order(P_.x, P_.id, box_, 2.0 * r_max + skin_);
     P_.permute(order);

@@ -59,9 +59,18 @@ void Simulation::validate_input() const {
   }
 }
 
+// The servo settings s with the default cap where s has none: 0.01 r_min per step [m/s].
+walls::ServoSettings Simulation::with_default_cap(walls::ServoSettings s) const {
+  if (s.max_speed <= 0.0) {
+    double r_min = 0.0;
+    if (P_.size() > 0) r_min = *std::min_element(P_.radius.begin(), P_.radius.end());
+    s.max_speed = 0.01 * r_min / cfg_.dt;
+  }
+  return s;
+}
+
 void Simulation::init_walls() {
-  double r_min = 0.0;
-  if (P_.size() > 0) r_min = *std::min_element(P_.radius.begin(), P_.radius.end());
+  const walls::ServoSettings servo = with_default_cap(cfg_.servo);
   for (int w = 0; w < walls::kWallCount; ++w) {
     const auto id = static_cast<WallId>(w);
     const int a = walls::axis_of(id);
@@ -69,8 +78,7 @@ void Simulation::init_walls() {
     wall.enabled = !box_.periodic[a] && cfg_.wall_enabled[w];
     wall.position = walls::is_upper(id) ? box_.hi[a] : box_.lo[a];
     wall.start_position = wall.position;
-    wall.servo = cfg_.servo;
-    if (wall.servo.max_speed <= 0.0) wall.servo.max_speed = 0.01 * r_min / cfg_.dt;
+    wall.servo = servo;
   }
 }
 
@@ -140,12 +148,7 @@ void Simulation::set_wall_servo(WallId w, double target_stress, const walls::Ser
   walls::Wall& wall = walls_[static_cast<int>(w)];
   wall.mode = walls::WallMode::servo;
   wall.target_stress = target_stress;
-  wall.servo = s;
-  if (wall.servo.max_speed <= 0.0) {  // the default cap: 0.01 r_min per step
-    double r_min = 0.0;
-    if (P_.size() > 0) r_min = *std::min_element(P_.radius.begin(), P_.radius.end());
-    wall.servo.max_speed = 0.01 * r_min / cfg_.dt;
-  }
+  wall.servo = with_default_cap(s);
 }
 
 void Simulation::set_affine_axis(int axis) {

@@ -150,7 +150,8 @@ class Simulation {
 
   // Helpers.
   // Rebuild the lists; Morton re-sort every cfg.sort_every builds (allow_sort), or now
-  // (sort_now: new particles, a restored state; any order gives the same results).
+  // (sort_now: new particles); never when cfg.sort_every = 0. Any order gives the same
+  // trajectory.
   void rebuild_neighbours(bool allow_sort, bool sort_now = false);  // neighbours.cpp
   void rebuild_tables(const std::vector<ContactRecord>& pair_history,
                       const std::vector<ContactRecord>& wall_history);
@@ -175,6 +176,7 @@ class Simulation {
   void accumulate_dissipation();
   ElasticParts elastic_energy_now() const;
   double wall_velocity_for_step(int w) const;
+  walls::ServoSettings with_default_cap(walls::ServoSettings s) const;
 
   ParticleSet P_;
   Box box_;

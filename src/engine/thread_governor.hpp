@@ -5,7 +5,6 @@
 // faster: on an idle machine that is all threads, on one shared with other busy processes
 // (where a thread waiting at a barrier may wait a whole scheduler slice) often one.
 
-#include <chrono>
 #include <cstdint>
 
 namespace granlab::engine {

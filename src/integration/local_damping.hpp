@@ -4,7 +4,6 @@
 // and moment and sign(0) = 0.
 
 #include <cmath>
-#include <span>
 
 #include "core/vec3.hpp"
 
@@ -19,10 +18,5 @@ inline Vec3 local_damping(const Vec3& f, const Vec3& v, double alpha) {
   }
   return d;
 }
-
-// Fill damping_force / damping_torque for every particle from force/torque and v/ω.
-void apply_local_damping(std::span<const Vec3> force, std::span<const Vec3> v,
-                         std::span<const Vec3> torque, std::span<const Vec3> w, double alpha,
-                         std::span<Vec3> damping_force, std::span<Vec3> damping_torque);
 
 }  // namespace granlab::integration

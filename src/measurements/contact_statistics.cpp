@@ -32,29 +32,31 @@ double ratio_of_means(double sum_unbalanced, std::size_t n_particles, double sum
   return mean_u > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
+double sum_of_norms(std::span<const Vec3> forces_N) {
+  double s = 0.0;
+  for (const Vec3& f : forces_N) s += norm(f);
+  return s;
+}
+
 }  // namespace
 
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
                               std::span<const ContactView> contacts) {
-  double su = 0.0, sc = 0.0;
-  for (const Vec3& f : unbalanced_forces_N) su += norm(f);
+  double sc = 0.0;
   for (const ContactView& c : contacts) sc += norm(c.force);
-  return ratio_of_means(su, unbalanced_forces_N.size(), sc, contacts.size());
+  return ratio_of_means(sum_of_norms(unbalanced_forces_N), unbalanced_forces_N.size(), sc,
+                        contacts.size());
 }
 
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
                               std::span<const Vec3> contact_forces_N) {
-  double su = 0.0, sc = 0.0;
-  for (const Vec3& f : unbalanced_forces_N) su += norm(f);
-  for (const Vec3& f : contact_forces_N) sc += norm(f);
-  return ratio_of_means(su, unbalanced_forces_N.size(), sc, contact_forces_N.size());
+  return ratio_of_means(sum_of_norms(unbalanced_forces_N), unbalanced_forces_N.size(),
+                        sum_of_norms(contact_forces_N), contact_forces_N.size());
 }
 
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
                               std::span<const Vec3> contact_forces_N, double reference_force_N) {
-  double su = 0.0, sc = 0.0;
-  for (const Vec3& f : unbalanced_forces_N) su += norm(f);
-  for (const Vec3& f : contact_forces_N) sc += norm(f);
+  const double su = sum_of_norms(unbalanced_forces_N), sc = sum_of_norms(contact_forces_N);
   const auto np = static_cast<double>(std::max<std::size_t>(unbalanced_forces_N.size(), 1));
   const auto nc = static_cast<double>(std::max<std::size_t>(contact_forces_N.size(), 1));
   return (su / np) / std::max(sc / nc, reference_force_N);
