@@ -87,7 +87,6 @@ RunInfo load_run(const std::string& dir, const std::string& name) {
   const fs::path history = fs::path(dir) / "history.csv";
   if (fs::exists(history)) r.shear = select_rows(read_text_table(history.string()), "stage", "shear");
   // the void ratio reached before shearing: summary.json, else e of the first shear row
-  r.e_before_shear = std::nan("");
   if (auto v = r.summary.number("e_before_shear")) {
     r.e_before_shear = *v;
   } else if (!r.shear.rows.empty() && r.shear.has("e")) {

@@ -4,6 +4,7 @@
 // shear rows of history.csv.
 
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ struct RunInfo {
   std::string test;    // "ctc" or "psc"
   std::string sample;  // "dense", "loose" or "custom"
   double e_ini_target = 0.0;  // target void ratio after the last layer [-]
-  double e_before_shear = 0.0;  // void ratio reached before shearing [-] (NaN if unknown)
+  double e_before_shear = std::numeric_limits<double>::quiet_NaN();  // reached before shearing [-] (NaN: unknown)
   double beta = 0.0;          // shape parameter [-]
   double zeta_c = 0.0;        // local crushing parameter [-]
   double mu = 0.0;            // inter-particle friction [-]
