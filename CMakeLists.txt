@@ -15,7 +15,6 @@ endif()
 
 option(GRANLAB_WERROR "Treat warnings as errors" ON)
 option(GRANLAB_TESTS "Build the test suite" ON)
-option(GRANLAB_BENCHMARKS "Build the micro-benchmarks (Google Benchmark)" OFF)
 option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: AVX packs of four contacts in the force loop)" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -24,16 +23,21 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# Warnings only: they never change the generated code.
 add_library(granlab_warnings INTERFACE)
 target_compile_options(granlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${GRANLAB_WERROR}>:-Werror>)
+
+# Code generation: these flags change results, so every module and every test is built with
+# the same ones (each module passes them on to whatever links it).
+add_library(granlab_codegen INTERFACE)
 if(GRANLAB_NATIVE)
-  target_compile_options(granlab_warnings INTERFACE -march=native)
+  target_compile_options(granlab_codegen INTERFACE -march=native)
 endif()
 # No floating-point contraction: results must not depend on the compiler's FMA choices.
-target_compile_options(granlab_warnings INTERFACE -ffp-contract=off)
+target_compile_options(granlab_codegen INTERFACE -ffp-contract=off)
 # sqrt need not set errno (no branch around every sqrtsd); results are unchanged.
-target_compile_options(granlab_warnings INTERFACE -fno-math-errno)
+target_compile_options(granlab_codegen INTERFACE -fno-math-errno)
 
 # granlab_module(NAME DEPS ...): a static library from src/NAME/*.cpp (header-only if none).
 function(granlab_module NAME)
@@ -42,29 +46,39 @@ function(granlab_module NAME)
   if(SRCS)
     add_library(granlab_${NAME} STATIC ${SRCS})
     target_include_directories(granlab_${NAME} PUBLIC ${CMAKE_SOURCE_DIR}/src)
-    target_link_libraries(granlab_${NAME} PUBLIC ${M_DEPS} PRIVATE granlab_warnings)
+    target_link_libraries(granlab_${NAME} PUBLIC ${M_DEPS} granlab_codegen PRIVATE granlab_warnings)
   else()
     add_library(granlab_${NAME} INTERFACE)
     target_include_directories(granlab_${NAME} INTERFACE ${CMAKE_SOURCE_DIR}/src)
-    target_link_libraries(granlab_${NAME} INTERFACE ${M_DEPS})
+    target_link_libraries(granlab_${NAME} INTERFACE ${M_DEPS} granlab_codegen)
   endif()
+  # The declared graph, read by the test that checks it against the includes (tests/architecture).
+  list(JOIN M_DEPS " " deps)
+  file(APPEND ${CMAKE_BINARY_DIR}/module_graph.txt "${NAME}: ${deps}\n")
 endfunction()
 
-# The architecture: module -> what it may use.
+file(WRITE ${CMAKE_BINARY_DIR}/module_graph.txt "")
+# The architecture: module -> what it may use. These edges are exactly the includes
+# (tests/architecture/module_graph_test.cpp fails on an include that is not declared here, and on
+# a declared edge that no include uses).
 granlab_module(core)
 granlab_module(contact DEPS granlab_core)
-granlab_module(theory DEPS granlab_core)
+granlab_module(theory)
 granlab_module(io DEPS granlab_core granlab_contact fmt::fmt PkgConfig::TOMLPP)
 granlab_module(neighbour DEPS granlab_core OpenMP::OpenMP_CXX)
-granlab_module(walls DEPS granlab_core granlab_contact)
+granlab_module(walls DEPS granlab_core)
 granlab_module(integration DEPS granlab_core OpenMP::OpenMP_CXX)
-granlab_module(measurements DEPS granlab_core granlab_contact)
+granlab_module(measurements DEPS granlab_core)
 granlab_module(engine DEPS granlab_core granlab_contact granlab_neighbour granlab_walls
-               granlab_integration granlab_measurements OpenMP::OpenMP_CXX)
-granlab_module(probe DEPS granlab_contact granlab_io)
-granlab_module(procedures DEPS granlab_engine granlab_io)
-granlab_module(analysis DEPS granlab_measurements granlab_io)
-granlab_module(cli DEPS granlab_procedures granlab_probe granlab_theory granlab_io granlab_analysis CLI11::CLI11 fmt::fmt)
+               granlab_integration OpenMP::OpenMP_CXX)
+granlab_module(probe DEPS granlab_core granlab_contact granlab_io fmt::fmt)
+granlab_module(lab DEPS granlab_core granlab_contact granlab_engine granlab_measurements granlab_io
+               fmt::fmt OpenMP::OpenMP_CXX)
+granlab_module(runs DEPS granlab_core granlab_lab granlab_engine granlab_measurements granlab_io
+               fmt::fmt PkgConfig::TOMLPP OpenMP::OpenMP_CXX)
+granlab_module(analysis DEPS granlab_core granlab_measurements granlab_io fmt::fmt PkgConfig::TOMLPP)
+granlab_module(cli DEPS granlab_core granlab_engine granlab_lab granlab_runs granlab_probe
+               granlab_theory granlab_io granlab_analysis CLI11::CLI11 fmt::fmt OpenMP::OpenMP_CXX)
 
 add_executable(granlab src/main.cpp)
 target_link_libraries(granlab PRIVATE granlab_cli granlab_warnings)
@@ -74,7 +88,4 @@ target_compile_definitions(granlab_cli PRIVATE GRANLAB_PYTHON_DIR="${CMAKE_SOURC
 if(GRANLAB_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(GRANLAB_BENCHMARKS)
-  add_subdirectory(benchmarks)
 endif()

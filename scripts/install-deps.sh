@@ -7,8 +7,8 @@ PKGS=(
   libtomlplusplus-dev   # TOML config files
   libcli11-dev          # command line
   libfmt-dev            # formatting
+  nlohmann-json3-dev    # summary.json and the other JSON files
   libgtest-dev libgmock-dev   # tests
-  libbenchmark-dev      # micro-benchmarks
   python3-matplotlib python3-numpy   # figures (run with /usr/bin/python3)
 )
 missing=()

@@ -23,8 +23,8 @@
 #include "core/error.hpp"
 #include "engine/simulation.hpp"
 #include "io/packing.hpp"
-#include "procedures/lab_bench.hpp"
-#include "procedures/lab_config.hpp"
+#include "runs/lab_bench.hpp"
+#include "lab/lab_config.hpp"
 
 namespace granlab::cli {
 
@@ -59,13 +59,13 @@ contact::ModelParams bench_model() {
 
 // The lab benchmark: the shear stage from a saved isotropic state; one BENCH line.
 void run_lab_bench(const BenchOptions& o) {
-  procedures::LabConfig cfg = o.lab_config.empty()
-                                  ? procedures::default_lab_config()
-                                  : procedures::read_lab_config_file(o.lab_config);
+  lab::LabConfig cfg = o.lab_config.empty()
+                                  ? lab::default_lab_config()
+                                  : lab::read_lab_config_file(o.lab_config);
   if (o.lab_config.empty()) cfg.shear.strain_rate = 1.667e-4;  // the examples' 10x rate
   prefer_passive_waiting(o.threads);
   omp_set_num_threads(o.threads);
-  const procedures::LabBenchResult r = procedures::lab_benchmark(cfg, o.lab_state, o.steps);
+  const runs::LabBenchResult r = runs::lab_benchmark(cfg, o.lab_state, o.steps);
   const engine::PhaseTimes& t = r.phases;
   const double rows = std::max(0.0, r.loop_s - t.total());
   auto share = [&](double x) { return 100.0 * x / r.loop_s; };

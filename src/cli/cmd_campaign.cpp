@@ -9,8 +9,8 @@
 #include "cli/commands.hpp"
 #include "cli/python_script.hpp"
 #include "core/error.hpp"
-#include "procedures/campaign.hpp"
-#include "procedures/campaign_runner.hpp"
+#include "runs/campaign.hpp"
+#include "runs/campaign_runner.hpp"
 
 namespace granlab::cli {
 
@@ -35,8 +35,8 @@ void add_campaign_command(CLI::App& app, int& status) {
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   cmd->callback([a, &status] {
     // Every run's config is resolved (and refused with its name) before any work starts.
-    const procedures::CampaignSpec spec = procedures::read_campaign_file(a->file);
-    procedures::CampaignOptions opt;
+    const runs::CampaignSpec spec = runs::read_campaign_file(a->file);
+    runs::CampaignOptions opt;
     opt.out_dir = a->out.empty() ? "campaigns/" + spec.name : a->out;
     opt.binary = std::filesystem::read_symlink("/proc/self/exe").string();
     opt.jobs = a->jobs;
@@ -46,7 +46,7 @@ void add_campaign_command(CLI::App& app, int& status) {
     opt.progress = a->quiet ? nullptr : stderr;
     if (!a->no_figures)
       opt.figures = [](const std::string& dir) { run_python_script("run_figures.py", {dir}); };
-    const auto r = procedures::run_campaign(spec, opt);
+    const auto r = runs::run_campaign(spec, opt);
     if (!a->dry_run)
       std::fprintf(stderr,
                    "granlab campaign: %ld runs: %ld done now, %ld finished earlier, %ld failed; "

@@ -12,8 +12,8 @@
 #include "cli/omp_wait.hpp"
 #include "cli/python_script.hpp"
 #include "core/error.hpp"
-#include "procedures/lab_config.hpp"
-#include "procedures/lab_run.hpp"
+#include "lab/lab_config.hpp"
+#include "runs/lab_run.hpp"
 
 namespace granlab::cli {
 
@@ -40,12 +40,12 @@ void add_run_command(CLI::App& app, int& status) {
       ->check(CLI::Range(0, 1024));
   cmd->callback([a, &status] {
     // Everything is checked before any work starts.
-    const procedures::LabConfig cfg =
+    const lab::LabConfig cfg =
         a->config.empty()
-            ? procedures::read_lab_config_text(procedures::embedded_default_test(),
+            ? lab::read_lab_config_text(lab::embedded_default_test(),
                                                "(embedded default test)")
-            : procedures::read_lab_config_file(a->config);
-    procedures::RunOptions opt;
+            : lab::read_lab_config_file(a->config);
+    runs::RunOptions opt;
     opt.out_dir = !a->out.empty() ? a->out
                   : a->config.empty()
                       ? std::string("runs/default")
@@ -59,7 +59,7 @@ void add_run_command(CLI::App& app, int& status) {
     prefer_passive_waiting(omp_get_max_threads());
     std::fprintf(stderr, "granlab run: %s -> %s (%d threads)\n", cfg.title.c_str(),
                  opt.out_dir.c_str(), omp_get_max_threads());
-    procedures::run_lab(cfg, opt);
+    runs::run_lab(cfg, opt);
     if (cfg.output.figures && !a->no_figures && opt.stop_after.empty()) {
       try {
         run_python_script("run_figures.py", {opt.out_dir});
@@ -85,14 +85,14 @@ void add_config_command(CLI::App& app, int& status) {
   cmd->add_option("--check", *check, "read CONFIG.toml and print it resolved, or its error");
   cmd->callback([=, &status] {
     if (!check->empty()) {
-      const auto cfg = procedures::read_lab_config_file(*check);
+      const auto cfg = lab::read_lab_config_file(*check);
       std::cout << cfg.resolved.to_toml("resolved from " + *check);
     } else if (*embedded) {
-      std::cout << procedures::embedded_default_test();
+      std::cout << lab::embedded_default_test();
     } else if (*markdown) {
-      std::cout << procedures::default_lab_config().resolved.to_markdown();
+      std::cout << lab::default_lab_config().resolved.to_markdown();
     } else if (*print) {
-      std::cout << procedures::default_lab_config().resolved.to_toml(
+      std::cout << lab::default_lab_config().resolved.to_toml(
           "granlab test configuration: every key with its default (the paper's values).\n"
           "Units are SI; each comment gives [unit] meaning (allowed values).");
     } else {

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "procedures/campaign.hpp"
+#include "runs/campaign.hpp"
 #include "support/run_granlab.hpp"
 
-namespace gp = granlab::procedures;
+namespace gp = granlab::runs;
 
 namespace {
 
@@ -77,7 +77,7 @@ TEST(CampaignSpec, MatrixTimesVariantsGivesNamedResolvedRuns) {
   EXPECT_EQ(r.varied[2].first, "model.beta");
   EXPECT_EQ(r.varied[2].second, "0.2");
   // config.toml of the run folder: the full resolved config, read back to the same values.
-  const auto back = gp::read_lab_config_text(r.config_text, "config.toml");
+  const auto back = granlab::lab::read_lab_config_text(r.config_text, "config.toml");
   EXPECT_DOUBLE_EQ(back.isotropic.sigma3, 100e3);
   EXPECT_DOUBLE_EQ(back.model.beta, 0.2);
   EXPECT_EQ(back.resolved.to_toml(""), r.lab.resolved.to_toml(""));

@@ -1,0 +1,70 @@
+// The vertical stage, the alternation and isotropic compression (virtual-lab.md §2).
+#include <chrono>
+#include <fmt/format.h>
+
+#include "lab/stages.hpp"
+
+namespace granlab::lab {
+
+using walls::WallId;
+
+void vertical_stage(LabSession& s) {
+  const LabConfig& c = s.config();
+  const std::int64_t step0 = s.sim().step_count();
+  // The top wall servo-controlled to the vertical stress like a compacting wall (ucm.cpp): the
+  // gain from the measured response, the speed capped at the compaction rate, the particles
+  // following it affinely; an unjammed assembly is compacted to its jamming point this way.
+  engine::Simulation& sim = s.sim();
+  const double height = sim.wall(WallId::z_hi).position - sim.wall(WallId::z_lo).position;
+  sim.set_wall_servo(WallId::z_hi, c.preparation.vertical_stress,
+                     walls::ServoSettings{c.engine.servo_relaxation,
+                                          c.preparation.compaction_strain_rate * height, true});
+  sim.set_affine_axis(2);
+  EquilibriumCriteria eq;
+  eq.ratio = c.preparation.equilibrium_ratio;
+  eq.stress_scale = c.preparation.vertical_stress;
+  eq.motion = c.preparation.equilibrium_motion;
+  eq.stress_tolerance = c.isotropic.stress_tolerance;
+  eq.max_steps = c.preparation.equilibrium_max_steps;
+  StageReport r = equilibrate(s, "vertical", eq);
+  sim.set_affine_axis(-1);
+  r.steps = s.sim().step_count() - step0;
+  r.detail = fmt::format("sigma_zz = {:.1f} Pa (target {:.1f}); {}",
+                         s.sim().wall_stress(WallId::z_hi), c.preparation.vertical_stress,
+                         r.detail);
+  s.reports.push_back(r);
+  s.sim().set_wall_fixed(WallId::z_hi);
+  s.emit_row("vertical");
+}
+
+void assign_test_model(LabSession& s) {
+  s.sim().set_model(s.config().model);
+  // From here on the test's own dynamics: local damping α, no FIRE.
+  s.sim().set_local_damping(s.config().engine.local_damping);
+  s.sim().set_fire(engine::FireSettings{});
+  StageReport r;
+  r.name = "alternation";
+  r.ended = "at once";
+  r.detail = fmt::format("beta = {:g}, mu = {:g} assigned to all contacts", s.config().model.beta,
+                         s.config().model.mu);
+  s.reports.push_back(r);
+}
+
+void isotropic_stage(LabSession& s) {
+  const LabConfig& c = s.config();
+  const std::int64_t step0 = s.sim().step_count();
+  for (int w = 0; w < walls::kWallCount; ++w)
+    s.sim().set_wall_servo(static_cast<WallId>(w), c.isotropic.sigma3);
+  EquilibriumCriteria eq;
+  eq.ratio = c.isotropic.equilibrium_ratio;
+  eq.stress_scale = c.isotropic.sigma3;
+  eq.motion = c.isotropic.equilibrium_motion;
+  eq.stress_tolerance = c.isotropic.stress_tolerance;
+  eq.max_steps = c.isotropic.max_steps;
+  StageReport r = equilibrate(s, "isotropic", eq);
+  r.steps = s.sim().step_count() - step0;
+  s.reports.push_back(r);
+  s.emit_row("isotropic");
+}
+
+}  // namespace granlab::lab

@@ -1,0 +1,79 @@
+#include "lab/lab_session.hpp"
+
+#include <omp.h>
+
+#include "core/error.hpp"
+
+namespace granlab::lab {
+
+LabSession::LabSession(LabConfig cfg) : cfg_(std::move(cfg)) {}
+
+engine::Simulation& LabSession::sim() {
+  if (!sim_) throw Error("internal: the lab has no simulation yet");
+  return *sim_;
+}
+const engine::Simulation& LabSession::sim() const {
+  if (!sim_) throw Error("internal: the lab has no simulation yet");
+  return *sim_;
+}
+
+void LabSession::set_simulation(engine::Simulation s) {
+  sim_ = std::make_unique<engine::Simulation>(std::move(s));
+  sim_->set_warning_handler([this](const std::string& m) { warn(m); });
+  // Never slower than one thread on a shared machine (engine/thread_governor.hpp).
+  sim_->set_thread_governor(omp_get_max_threads());
+}
+
+void LabSession::advance(const std::string& stage, std::int64_t n) {
+  const std::int64_t every = cfg_.output.history_step_interval;
+  while (n > 0) {
+    const std::int64_t to_row = every - sim().step_count() % every;
+    const std::int64_t chunk = std::min(n, to_row);
+    sim().step(chunk);
+    n -= chunk;
+    if (sim().step_count() % every == 0) emit_row(stage);
+  }
+}
+
+SampleState LabSession::emit_row(const std::string& stage) {
+  SampleState s = measure(sim(), reference);
+  if (on_row) on_row(stage, s);
+  return s;
+}
+
+void LabSession::warn(const std::string& message) {
+  warnings.push_back(message);
+  if (on_warning) on_warning(message);
+}
+
+contact::ModelParams preparation_model(const LabConfig& cfg) {
+  contact::ModelParams m = cfg.model;
+  m.beta = 0.0;  // virtual-lab.md §2: β = 0 during preparation
+  m.mu = cfg.preparation.mu;
+  return m;
+}
+
+engine::SimulationConfig engine_config(const LabConfig& cfg, const contact::ModelParams& model) {
+  engine::SimulationConfig e;
+  e.dt = cfg.engine.dt;
+  e.local_damping = cfg.engine.local_damping;
+  e.model = model;
+  e.wall_model = cfg.wall;
+  e.skin = cfg.engine.skin;
+  e.dt_policy = cfg.engine.refuse_unstable_dt ? engine::TimeStepPolicy::refuse
+                                              : engine::TimeStepPolicy::warn;
+  e.servo.relaxation = cfg.engine.servo_relaxation;
+  e.servo.max_speed = cfg.engine.servo_max_speed;
+  return e;
+}
+
+engine::SimulationConfig preparation_engine_config(const LabConfig& cfg) {
+  engine::SimulationConfig e = engine_config(cfg, preparation_model(cfg));
+  if (cfg.preparation.relaxation == "fire") {
+    e.local_damping = 0.0;
+    e.fire.enabled = true;
+  }
+  return e;
+}
+
+}  // namespace granlab::lab

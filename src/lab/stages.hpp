@@ -1,0 +1,48 @@
+#pragma once
+// The stages of a virtual-laboratory test (virtual-lab.md §2–3), in order:
+//   prepare_ucm → vertical_stage → assign_test_model → isotropic_stage → shear_stage
+// Each ends on a stated criterion and appends its StageReport to the session.
+
+#include <cstdint>
+#include <string>
+
+#include "lab/lab_session.hpp"
+
+namespace granlab::lab {
+
+// Equilibrium: the unbalanced-force ratio (equilibrium_ratio: relative to the mean contact
+// force, or to the force scale σ d̄² of the stage's stress_scale when the contacts carry less)
+// below `ratio`, the particles' motion per step
+// (motion_per_step) below `motion` (an assembly with few or no contacts has no forces to
+// unbalance, but is at rest only when nothing moves) and, when stress_tolerance > 0, every
+// servo-controlled wall within stress_tolerance of its target; checked every check_every
+// steps; at most max_steps.
+struct EquilibriumCriteria {
+  double ratio = 1e-2;
+  double stress_scale = 0.0;  // [Pa], > 0
+  double motion = 1e-6;
+  double stress_tolerance = 0.0;
+  std::int64_t max_steps = 200000;
+  std::int64_t check_every = 100;
+};
+StageReport equilibrate(LabSession& s, const std::string& stage, const EquilibriumCriteria& c);
+
+// Multi-layer under-compaction (§2): layer after layer generated loose above the assembly, the
+// whole assembly compressed by the top wall to the layer's target void ratio, then brought to
+// equilibrium. Creates the simulation (β = 0, preparation friction).
+void prepare_ucm(LabSession& s);
+
+// Move the top wall wall until the vertical stress is preparation.vertical_stress (§2).
+void vertical_stage(LabSession& s);
+
+// "Alternation" (§2): β and μ of the test assigned to every contact.
+void assign_test_model(LabSession& s);
+
+// All six walls servo-controlled to σ3 and the assembly brought to equilibrium (§2).
+void isotropic_stage(LabSession& s);
+
+// CTC or PSC to shear.final_strain (§3). Sets the session's ShearReference and restarts the
+// energy ledger at the start of shearing.
+void shear_stage(LabSession& s);
+
+}  // namespace granlab::lab

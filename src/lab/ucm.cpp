@@ -1,0 +1,181 @@
+// Multi-layer under-compaction (virtual-lab.md §2; Jiang et al. 2003).
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+#include <vector>
+
+#include "core/error.hpp"
+#include "lab/placement.hpp"
+#include "lab/psd.hpp"
+#include "lab/stages.hpp"
+
+namespace granlab::lab {
+
+using walls::WallId;
+
+namespace {
+
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+// Move the top wall down to `target` [m] at the strain rate `rate` of the current height, but
+// never pressing harder than `max_stress` [Pa]: the wall is servo-controlled to max_stress with
+// its speed capped at rate × height, its gain from the assembly's measured response (a loose
+// assembly is soft: the wall runs at the cap). The particles follow the wall affinely
+// (Simulation::set_affine_axis), so the whole assembly is compressed homogeneously and the
+// heavy (density-scaled) particles put up no dynamic resistance of their own. The last step
+// lands on the target. When the wall, pressing at nearly max_stress, advances less than 1 % of
+// its free path (rate × height × time) in `window` steps, the assembly holds the stress and
+// only creeps: it has jammed looser than the target (returns false).
+bool compact_to(LabSession& s, const std::string& stage, double target, double rate,
+                double max_stress, double relaxation, std::int64_t window) {
+  engine::Simulation& sim = s.sim();
+  const double dt = sim.config().dt;
+  const double bottom = sim.wall(WallId::z_lo).position;
+  const double start = sim.wall(WallId::z_hi).position;
+  const std::int64_t chunk = 20;
+  double window_start_pos = start;
+  std::int64_t window_steps = 0;
+  sim.set_affine_axis(2);  // the whole assembly compressed with the wall (quasi-static)
+  while (true) {
+    const double top = sim.wall(WallId::z_hi).position;
+    const double v_cap = rate * (top - bottom);  // [m/s]
+    if (top - target <= v_cap * dt) {  // the last step: land on the target
+      sim.set_wall_velocity(WallId::z_hi, -(top - target) / dt);
+      s.advance(stage, 1);
+      break;
+    }
+    sim.set_wall_servo(WallId::z_hi, max_stress, walls::ServoSettings{relaxation, v_cap, true});
+    s.advance(stage, chunk);
+    window_steps += chunk;
+    if (window_steps >= window) {
+      const double moved = window_start_pos - sim.wall(WallId::z_hi).position;
+      // Jammed: pressing at nearly the cap, the wall advances at less than 1 % of its free
+      // speed (the assembly holds the stress and only creeps).
+      const double free_path = v_cap * dt * static_cast<double>(window_steps);
+      if (moved < 0.01 * free_path && sim.wall_stress(WallId::z_hi) > 0.9 * max_stress) {
+        sim.set_wall_fixed(WallId::z_hi);
+        sim.set_affine_axis(-1);
+        return false;
+      }
+      window_start_pos = sim.wall(WallId::z_hi).position;
+      window_steps = 0;
+    }
+    if (s.on_progress)
+      s.on_progress(stage, (start - sim.wall(WallId::z_hi).position) / (start - target),
+                    fmt::format("compacting: top wall at {:.4f} mm, target {:.4f} mm, "
+                                "{:.1f} kPa",
+                                sim.wall(WallId::z_hi).position * 1e3, target * 1e3,
+                                sim.wall_stress(WallId::z_hi) / 1e3));
+  }
+  sim.set_wall_fixed(WallId::z_hi);
+  sim.set_affine_axis(-1);
+  return true;
+}
+
+}  // namespace
+
+void prepare_ucm(LabSession& s) {
+  const LabConfig& c = s.config();
+  const AssemblyConfig& A = c.assembly;
+  const PreparationConfig& P = c.preparation;
+  const auto N = static_cast<std::size_t>(A.n_particles);
+  const std::size_t layers = P.void_ratios.size();
+  const double Lx = A.box_x, Ly = A.box_y;
+
+  std::vector<double> radii = generate_diameters(A.psd, N, c.seed);
+  for (double& r : radii) r *= 0.5;
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  if (2.0 * r_max >= std::min(Lx, Ly))
+    throw Error(fmt::format("assembly: the largest sphere (d = {:g} m) does not fit between the "
+                            "lateral walls ({:g} x {:g} m)",
+                            2 * r_max, Lx, Ly));
+
+  double solids = 0.0;  // V_solids of the layers so far [m³]
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < layers; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t step0 = s.has_simulation() ? s.sim().step_count() : 0;
+    const std::string stage = fmt::format("layer{}", k + 1);
+    // Layer k: N/layers spheres; the first layers take the remainder.
+    const std::size_t count = N / layers + (k < N % layers ? 1 : 0);
+    const std::vector<double> layer_r(radii.begin() + static_cast<std::ptrdiff_t>(first),
+                                      radii.begin() + static_cast<std::ptrdiff_t>(first + count));
+    first += count;
+    double layer_solids = 0.0;
+    for (double r : layer_r) layer_solids += sphere_volume(r);
+
+    // Generated at random non-overlapping positions above the assembly, at the generation
+    // solid fraction (at least one largest diameter high).
+    const double base = s.has_simulation() ? s.sim().wall(WallId::z_hi).position : 0.0;
+    const double height =
+        std::max(layer_solids / (P.generation_solid_fraction * Lx * Ly), 2.05 * r_max);
+    const Region region{Vec3{0, 0, base}, Vec3{Lx, Ly, base + height}};
+    std::vector<Vec3> old_x;
+    std::vector<double> old_r;
+    if (s.has_simulation()) {
+      old_x = s.sim().particles().x;
+      old_r = s.sim().particles().radius;
+    }
+    PlacementOptions opt;
+    opt.seed = c.seed * 1000003ULL + k + 1;
+    const std::vector<Vec3> pos = place_spheres(layer_r, region, old_x, old_r, opt);
+
+    if (!s.has_simulation()) {
+      engine::ParticleSet ps;
+      for (std::size_t q = 0; q < count; ++q)
+        ps.add_particle(pos[q], layer_r[q], A.density, static_cast<int>(k + 1));
+      Box box{Vec3{0, 0, 0}, Vec3{Lx, Ly, base + height}, {false, false, false}};
+      s.set_simulation(engine::Simulation(std::move(ps), box, preparation_engine_config(c)));
+    } else {
+      engine::Simulation& sim = s.sim();
+      sim.set_wall_position(WallId::z_hi, base + height);
+      std::vector<engine::Simulation::NewParticle> add;
+      for (std::size_t q = 0; q < count; ++q)
+        add.push_back({pos[q], layer_r[q], A.density, static_cast<int>(k + 1), {}, {}});
+      sim.add_particles(add);
+      sim.reset_ledger();  // the preparation's ledger restarts with each layer
+    }
+    solids += layer_solids;
+
+    // Compress the whole assembly to the layer's target void ratio, then equilibrium.
+    const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
+    const double top = s.sim().wall(WallId::z_hi).position;
+    std::string compaction_ended = "target";
+    if (target_top < top) {
+      if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
+                      c.engine.servo_relaxation, 2000)) {
+        compaction_ended = "jammed";
+        s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
+                           "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
+                           "Pa, stopped moving); compaction stopped there",
+                           stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
+                           P.void_ratios[k], P.vertical_stress));
+      }
+    } else {
+      compaction_ended = "generated below the target";
+      s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
+                         "compacted",
+                         stage, top * Lx * Ly / solids - 1.0, P.void_ratios[k]));
+    }
+    const std::int64_t compaction_steps = s.sim().step_count() - step0;
+    EquilibriumCriteria eq;
+    eq.ratio = P.equilibrium_ratio;
+    eq.stress_scale = P.vertical_stress;
+    eq.motion = P.equilibrium_motion;
+    eq.max_steps = P.equilibrium_max_steps;
+    StageReport r = equilibrate(s, stage, eq);
+    r.steps = s.sim().step_count() - step0;
+    r.compaction_steps = compaction_steps;
+    r.compaction_ended = compaction_ended;
+    r.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.detail = fmt::format("e = {:.4f} (target {:.4f}); {}",
+                           s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
+                           P.void_ratios[k], r.detail);
+    s.reports.push_back(r);
+    s.emit_row(stage);
+  }
+}
+
+}  // namespace granlab::lab

@@ -1,0 +1,406 @@
+#include "runs/lab_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <algorithm>
+#include <map>
+#include <memory>
+
+#include "core/error.hpp"
+#include "io/history_csv.hpp"
+#include "io/json_writer.hpp"
+#include "io/vtu_writer.hpp"
+#include "measurements/fabric.hpp"
+#include "measurements/measurement_sphere.hpp"
+#include "measurements/strength.hpp"
+#include "measurements/void_ratio.hpp"
+#include "runs/progress.hpp"
+#include "lab/psd.hpp"
+#include "lab/stages.hpp"
+
+namespace granlab::runs {
+
+using namespace granlab::lab;  // the lab's configs, sessions and stages
+
+namespace fs = std::filesystem;
+using io::ColumnKind;
+
+namespace {
+
+std::vector<io::Column> history_columns() {
+  return {{"step", ColumnKind::integer}, "time", {"stage", ColumnKind::text}, "eps_1", "eps_2",
+          "eps_3", "eps_v", "sigma_1", "sigma_2", "sigma_3", "q", "p", "stress_ratio",
+          "phi_m_deg", "e", "CN", {"n_contacts", ColumnKind::integer}, "frac_sliding",
+          "frac_rolling", "frac_twisting", "E_n", "E_s", "E_r", "E_t", "E_k", "D_s", "D_r",
+          "D_t", "D_damp", "D_visc", "W", "balance_error", "unbalanced_ratio",
+          "inertial_number", "servo_error"};
+}
+
+std::vector<io::Column> fabric_columns() {
+  std::vector<io::Column> c{{"step", ColumnKind::integer}, "eps_1", {"plane", ColumnKind::text},
+                            {"set", ColumnKind::text}, {"contacts", ColumnKind::integer}};
+  for (std::size_t b = 0; b < measurements::kFabricBins; ++b)
+    c.emplace_back(fmt::format("bin{:02}", b));
+  return c;
+}
+
+// The contact-normal roses (virtual-lab.md §5) of the current state, 8 rows: x–z and x–y
+// planes × all, sliding, rolling, twisting; contacts within 2 d_max of a wall left out.
+void write_fabric_rows(io::HistoryWriter& out, const engine::Simulation& sim, double eps_1) {
+  const auto& r = sim.particles().radius;
+  const double d_max = 2.0 * *std::max_element(r.begin(), r.end());
+  measurements::FabricOptions opt;
+  opt.wall_exclusion_m = 2.0 * d_max;
+  const auto fab = measurements::contact_fabric(contact_views(sim), wall_box(sim), opt);
+  auto put = [&](const char* plane, const measurements::Rose& rose) {
+    const std::pair<const char*, const std::array<double, measurements::kFabricBins>*> sets[] = {
+        {"all", &rose.all}, {"sliding", &rose.sliding}, {"rolling", &rose.rolling},
+        {"twisting", &rose.twisting}};
+    for (const auto& [name, bins] : sets) {
+      std::vector<io::Cell> row{sim.step_count(), eps_1, plane, name,
+                                static_cast<long>(rose.contacts)};
+      for (double v : *bins) row.emplace_back(v);
+      out.row(row);
+    }
+  };
+  put("xz", fab.xz);
+  put("xy", fab.xy);
+}
+
+// psd.csv: the generated assembly's % finer by weight (Fig. 9) beside the prescribed curve.
+void write_psd(const fs::path& file, const engine::Simulation& sim, const Psd& psd) {
+  std::vector<double> d;
+  for (double r : sim.particles().radius) d.push_back(2.0 * r);
+  const double lo = *std::min_element(d.begin(), d.end());
+  const double hi = *std::max_element(d.begin(), d.end());
+  std::vector<double> sieves;
+  for (int k = 0; k <= 50; ++k) sieves.push_back(lo + (hi - lo) * k / 50.0);
+  const auto curve = percent_finer_curve(d, sieves);
+  const auto g = gradation(d);
+  std::string text = fmt::format("# D10 = {:.6g} m, D50 = {:.6g} m, D60 = {:.6g} m, Cu = {:.4f}\n",
+                                 g.d10_m, g.d50_m, g.d60_m, g.cu);
+  text += "diameter_m,percent_finer,percent_finer_prescribed\n";
+  for (const auto& row : curve)
+    text += fmt::format("{:.10g},{:.10g},{:.10g}\n", row.diameter_m, row.percent_finer,
+                        psd_percent_finer(psd, row.diameter_m));
+  io::write_text_file_atomic(file.string(), text);
+}
+
+// The shearing curve, kept for the summary.
+struct ShearSeries {
+  std::vector<double> eps_1, phi, q, p, e, cn, balance, servo, inertial;
+  SampleState last;
+};
+
+void save_state(const engine::Simulation& sim, const fs::path& file, const std::string& stage) {
+  const std::string tmp = file.string() + ".tmp";
+  sim.save(tmp);
+  fs::rename(tmp, file);
+  io::write_text_file_atomic(file.string() + ".stage", stage + "\n");
+}
+
+void write_snapshot(const fs::path& dir, int index, double strain, const engine::Simulation& sim,
+                    const std::map<engine::ParticleId, Vec3>& start, io::PvdCollection& pvd) {
+  const auto& P = sim.particles();
+  const std::size_t n = P.size();
+  std::vector<Vec3> disp(n);
+  std::vector<int> contacts(n, 0), sliding(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    auto it = start.find(P.id[k]);
+    disp[k] = it == start.end() ? Vec3{} : P.x[k] - it->second;
+  }
+  sim.for_each_contact([&](const engine::ContactView& c) {
+    ++contacts[c.index_i];
+    if (c.sliding) ++sliding[c.index_i];
+    if (!c.is_wall) {
+      ++contacts[c.index_j];
+      if (c.sliding) ++sliding[c.index_j];
+    }
+  });
+  io::ParticleSnapshot s;
+  s.position_m = P.x;
+  s.velocity_m_s = P.v;
+  s.displacement_m = disp;
+  s.radius_m = P.radius;
+  s.layer = P.layer;
+  s.contacts = contacts;
+  s.sliding_contacts = sliding;
+  s.id = P.id;
+  const std::string name = fmt::format("particles_{:03}.vtu", index);
+  io::write_vtu((dir / name).string(), s);
+  // The same as plain CSV, for the figure scripts (Figs. 10 and 13).
+  std::string csv = "id,x,y,z,radius,layer,ux,uy,uz,contacts,sliding_contacts\n";
+  for (std::size_t k = 0; k < n; ++k)
+    csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:.6g},{:.6g},{},{}\n", P.id[k],
+                       P.x[k].x, P.x[k].y, P.x[k].z, P.radius[k], P.layer[k], disp[k].x,
+                       disp[k].y, disp[k].z, contacts[k], sliding[k]);
+  io::write_text_file_atomic((dir / fmt::format("particles_{:03}.csv", index)).string(), csv);
+  pvd.add(strain, "snapshots/" + name);
+  const std::string box_name = fmt::format("box_{:03}.vtu", index);
+  const auto b = wall_box(sim);
+  io::write_box_vtu((dir / box_name).string(), b.lo, b.hi);
+  pvd.add(strain, "snapshots/" + box_name, 1);
+}
+
+// The identification of a run (also in summary.json), for campaigns and figures.
+void describe(io::JsonObject& sum, const LabConfig& cfg) {
+  sum.set("title", cfg.title);
+  sum.set("test", cfg.shear.test);
+  sum.set("sample", cfg.preparation.sample);
+  sum.set("e_ini_target", cfg.preparation.void_ratios.back());
+  sum.set("beta", cfg.model.beta);
+  sum.set("zeta_c", cfg.model.zeta_c);
+  sum.set("mu", cfg.model.mu);
+  sum.set("rolling", cfg.model.rolling);
+  sum.set("twisting", cfg.model.twisting);
+  sum.set("equal_stiffness", cfg.model.equal_stiffness);
+  sum.set("sigma3", cfg.isotropic.sigma3);
+  sum.set("strain_rate", cfg.shear.strain_rate);
+  sum.set("seed", static_cast<long>(cfg.seed));
+}
+
+io::JsonObject stage_json(const StageReport& r);
+
+// summary.json of a run stopped after preparation or isotropic compression.
+void write_stage_summary(const fs::path& dir, const LabConfig& cfg, const LabSession& s) {
+  io::JsonObject sum;
+  describe(sum, cfg);
+  sum.set("stopped_after", s.reports.empty() ? std::string("") : s.reports.back().name);
+  sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
+  sum.set("steps", static_cast<long>(s.sim().step_count()));
+  io::JsonObject stages;
+  for (const auto& r : s.reports) stages.set(r.name, stage_json(r));
+  sum.set("stages", stages);
+  sum.set("warnings", static_cast<long>(s.warnings.size()));
+  io::write_text_file_atomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+}
+
+void prepare_folder(const RunOptions& o) {
+  if (o.out_dir.empty()) throw Error("run: no output folder given");
+  const fs::path d(o.out_dir);
+  if (fs::exists(d) && !fs::is_directory(d))
+    throw Error(fmt::format("run: output folder {} exists and is not a folder", o.out_dir));
+  if (fs::exists(d / "history.csv") && !o.force)
+    throw Error(fmt::format("run: {} already holds a run (history.csv); choose another --out "
+                            "or pass --force to overwrite it",
+                            o.out_dir));
+  fs::create_directories(d / "snapshots");
+}
+
+io::JsonObject stage_json(const StageReport& r) {
+  io::JsonObject o;
+  o.set("steps", static_cast<long>(r.steps));
+  o.set("wall_clock_s", r.wall_seconds);
+  o.set("converged", r.converged);
+  if (!r.ended.empty()) o.set("ended", r.ended);
+  if (!r.criteria.empty()) o.set("criteria", r.criteria);
+  if (!r.compaction_ended.empty()) {
+    o.set("compaction_steps", static_cast<long>(r.compaction_steps));
+    o.set("compaction_ended", r.compaction_ended);
+  }
+  o.set("detail", r.detail);
+  return o;
+}
+
+}  // namespace
+
+std::string saved_state_stage(const std::string& state_file) {
+  std::ifstream in(state_file + ".stage");
+  std::string stage;
+  if (!(in >> stage) || (stage != "prepared" && stage != "isotropic"))
+    throw Error(fmt::format("{}: not a saved lab state ({}.stage is missing or names no stage "
+                            "'prepared' or 'isotropic')",
+                            state_file, state_file));
+  return stage;
+}
+
+std::optional<std::string> void_ratio_warning(double e_before_shear, double e_target) {
+  if (!measurements::void_ratio_off_target(e_before_shear, e_target)) return std::nullopt;
+  return fmt::format("void ratio before shearing e = {:.4f} differs from the target e_ini = {:g} "
+                     "by {:+.4f} (more than {:g}): the sample is sheared from its measured state "
+                     "(e = {:.4f}), not from the target",
+                     e_before_shear, e_target, e_before_shear - e_target,
+                     measurements::kVoidRatioTolerance, e_before_shear);
+}
+
+void run_lab(const LabConfig& cfg, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string start_stage = "fresh";
+  if (!opt.from_state.empty()) {
+    if (!fs::exists(opt.from_state))
+      throw Error(fmt::format("--from {}: no such file", opt.from_state));
+    start_stage = saved_state_stage(opt.from_state);
+  }
+  prepare_folder(opt);
+  const fs::path dir(opt.out_dir);
+  io::write_text_file_atomic(
+      (dir / "config.resolved.toml").string(),
+      cfg.resolved.to_toml("granlab: the resolved configuration of this run (every key, with "
+                           "the value in force)\n" +
+                           std::string(opt.from_state.empty() ? "" : "started from " + opt.from_state)));
+
+  io::HistoryWriter history((dir / "history.csv").string(), history_columns(), opt.force);
+  io::HistoryWriter fabric((dir / "fabric.csv").string(), fabric_columns(), opt.force);
+  ProgressLine progress(stderr, cfg.output.progress_seconds);
+  LabSession s(cfg);
+  ShearSeries shear;
+  io::PvdCollection pvd;
+  int snapshot_index = 0;
+  std::map<engine::ParticleId, Vec3> shear_start;
+
+  s.on_row = [&](const std::string& stage, const SampleState& st) {
+    const auto& e = st.strain;
+    const auto& q = st.stress;
+    history.row({st.step, st.time_s, stage, e.eps_1, e.eps_2, e.eps_3, e.eps_v, q.sigma_1,
+                 q.sigma_2, q.sigma_3, q.q, q.p, q.sin_phi_m, q.phi_m_deg, st.void_ratio,
+                 st.coordination.mechanical, static_cast<long>(st.coordination.contacts),
+                 st.limits.sliding, st.limits.rolling, st.limits.twisting, st.E_n, st.E_s,
+                 st.E_r, st.E_t, st.E_k, st.D_s, st.D_r, st.D_t, st.D_damp, st.D_visc, st.W,
+                 st.balance_error, st.unbalanced_ratio, st.inertial_number, st.servo_error});
+    if (stage == "shear") {
+      if (shear_start.empty())  // displacements of the snapshots are counted from here
+        for (std::size_t k = 0; k < s.sim().particles().size(); ++k)
+          shear_start[s.sim().particles().id[k]] = s.sim().particles().x[k];
+      shear.eps_1.push_back(e.eps_1);
+      shear.phi.push_back(q.phi_m_deg);
+      shear.q.push_back(q.q);
+      shear.p.push_back(q.p);
+      shear.e.push_back(st.void_ratio);
+      shear.cn.push_back(st.coordination.mechanical);
+      shear.balance.push_back(st.balance_error);
+      shear.servo.push_back(st.servo_error);
+      shear.inertial.push_back(st.inertial_number);
+      shear.last = st;
+      write_fabric_rows(fabric, s.sim(), e.eps_1);
+    }
+  };
+  if (cfg.output.snapshots) {
+    s.on_snapshot = [&](double strain, const engine::Simulation& sim) {
+      write_snapshot(dir / "snapshots", snapshot_index++, strain, sim, shear_start, pvd);
+      pvd.write((dir / "snapshots.pvd").string());
+    };
+  }
+  if (opt.progress) {
+    s.on_progress = [&](const std::string& stage, double f, const std::string& status) {
+      progress.update(stage, f, status, s.sim().step_count());
+    };
+  }
+  s.on_warning = [&](const std::string& m) { progress.message("granlab: warning: " + m); };
+
+  measurements::UniformityCheck uniformity;
+  bool have_uniformity = false;
+  if (start_stage == "fresh") {
+    prepare_ucm(s);
+    write_psd(dir / "psd.csv", s.sim(), cfg.assembly.psd);
+    vertical_stage(s);
+    save_state(s.sim(), dir / "prepared.state", "prepared");
+    if (opt.stop_after == "prepared") {
+      progress.finish();
+      write_stage_summary(dir, cfg, s);
+      return;
+    }
+  } else {
+    s.set_simulation(engine::Simulation::restore(opt.from_state));
+    StageReport restored;
+    restored.name = "restored";
+    restored.ended = "at once";
+    restored.detail = "from " + opt.from_state;
+    s.reports.push_back(restored);
+  }
+  if (start_stage != "isotropic") {
+    assign_test_model(s);
+    isotropic_stage(s);
+    save_state(s.sim(), dir / "isotropic.state", "isotropic");
+    const auto& P = s.sim().particles();
+    uniformity = measurements::uniformity_check(wall_box(s.sim()), P.x, P.radius);
+    have_uniformity = true;
+    if (!uniformity.pass)
+      s.warn(fmt::format("uniformity check: void ratios of the {} measurement spheres deviate "
+                         "up to {:.1f} % from their mean (allowed 10 %)",
+                         uniformity.void_ratios.size(), 100 * uniformity.max_relative_deviation));
+    if (opt.stop_after == "isotropic") {
+      progress.finish();
+      write_stage_summary(dir, cfg, s);
+      return;
+    }
+  }
+  const SampleState before_shear = measure(s.sim(), ShearReference{wall_box(s.sim()), 0, 0, 0});
+  const double e_target = cfg.preparation.void_ratios.back();  // e_ini_target of summary.json
+  if (auto w = void_ratio_warning(before_shear.void_ratio, e_target)) s.warn(*w);
+  shear_stage(s);
+  progress.finish();
+  history.close();
+  fabric.close();
+
+  // summary.json (docs/outputs.md)
+  io::JsonObject sum;
+  describe(sum, cfg);
+  sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
+  sum.set("e_before_shear", before_shear.void_ratio);
+  sum.set("e_before_shear_deviation", before_shear.void_ratio - e_target);
+  sum.set("p_before_shear", before_shear.stress.p);
+  const auto st = measurements::strength(shear.eps_1, shear.phi);
+  sum.set("peak_phi_deg", st.peak_phi_deg);
+  sum.set("strain_at_peak", st.strain_at_peak);
+  sum.set("residual_phi_deg", st.residual_phi_deg);
+  double q_max = 0.0;
+  for (double v : shear.q) q_max = std::max(q_max, v);
+  sum.set("q_peak", q_max);
+  sum.set("q_cs", measurements::final_window_mean(shear.eps_1, shear.q));
+  sum.set("p_cs", measurements::final_window_mean(shear.eps_1, shear.p));
+  sum.set("e_cs", measurements::final_window_mean(shear.eps_1, shear.e));
+  sum.set("CN_cs", measurements::final_window_mean(shear.eps_1, shear.cn));
+  const SampleState& L = shear.last;
+  const double W = L.W;
+  auto share = [&](double x) { return W != 0.0 ? x / W : std::nan(""); };
+  sum.set("share_D_s", share(L.D_s));
+  sum.set("share_D_r", share(L.D_r));
+  sum.set("share_D_t", share(L.D_t));
+  sum.set("share_D_damp", share(L.D_damp));
+  sum.set("share_D_visc", share(L.D_visc));
+  sum.set("share_elastic", share(L.E_n + L.E_s + L.E_r + L.E_t - (before_shear.E_n +
+                                 before_shear.E_s + before_shear.E_r + before_shear.E_t)));
+  auto max_of = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v)
+      if (std::isfinite(x)) m = std::max(m, x);
+    return m;
+  };
+  double i_min = INFINITY, i_max = 0.0;
+  for (double x : shear.inertial)
+    if (std::isfinite(x)) {
+      i_min = std::min(i_min, x);
+      i_max = std::max(i_max, x);
+    }
+  sum.set("max_balance_error", max_of(shear.balance));
+  sum.set("max_servo_error", max_of(shear.servo));
+  sum.set("inertial_number_min", i_min);
+  sum.set("inertial_number_max", i_max);
+  sum.set("wall_clock_s",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  sum.set("steps", static_cast<long>(s.sim().step_count()));
+  io::JsonObject stages;
+  for (const auto& r : s.reports) stages.set(r.name, stage_json(r));
+  sum.set("stages", stages);
+  if (have_uniformity) {
+    io::JsonObject u;
+    u.set("radius_m", uniformity.radius_m);
+    u.set("void_ratios", uniformity.void_ratios);
+    u.set("mean_void_ratio", uniformity.mean_void_ratio);
+    u.set("max_relative_deviation", uniformity.max_relative_deviation);
+    u.set("pass", uniformity.pass);
+    sum.set("uniformity", u);
+  }
+  sum.set("warnings", static_cast<long>(s.warnings.size()));
+  io::write_text_file_atomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+  if (!s.warnings.empty()) {
+    std::string text;
+    for (const auto& w : s.warnings) text += w + "\n";
+    io::write_text_file_atomic((dir / "warnings.txt").string(), text);
+  }
+}
+
+}  // namespace granlab::runs
