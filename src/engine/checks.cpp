@@ -74,7 +74,8 @@ void Simulation::report_overlap_blow_up() const {
 integration::CriticalStep Simulation::critical_time_step() const {
   const std::size_t n = P_.size();
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
-  // Translational: Σ K_n; rotational: Σ K_s r'² + K_r + K_t (critical_timestep.hpp).
+  // Translational: Σ K_n; rotational: Σ K_s r² + K_r + K_t, r the particle radius
+  // (critical_timestep.hpp).
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pairs_.active[k]) continue;
     const contact::ContactParams& p = pairs_.params[k];

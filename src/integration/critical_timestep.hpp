@@ -4,7 +4,8 @@
 // Estimate (documented in docs/engine.md): each particle is a mass on springs. Its
 // translational stiffness k_t is the sum over its contacts of K_n (the largest eigenvalue of
 // one contact's 3×3 stiffness, K_n ≥ K_s for ξ ≥ 1); its rotational stiffness k_r is the sum
-// of K_s r'² (tangential spring through the lever arm r') + K_r + K_t. Then
+// of K_s r² (tangential spring through the particle radius r, not the shorter branch length
+// r' = r − u_n/2: a slightly larger k_r, a slightly smaller Δt_crit) + K_r + K_t. Then
 //   Δt_crit = min over particles of min(√(m / k_t), √(I / k_r)).
 // For velocity Verlet a single oscillator is stable for Δt < 2/ω = 2√(m/k); with coupled
 // neighbours Gershgorin bounds ω²_max ≤ 2 k/m, so Δt < √2 Δt_crit is guaranteed stable.
