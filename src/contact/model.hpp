@@ -1,11 +1,13 @@
 #pragma once
-// Material-pair parameters of the Jiang–Shen–Wang (2015) contact model (spec §2, Table 1).
+// Material-pair parameters of the Jiang–Shen–Wang (2015) contact model (Table 1;
+// docs/contact-model.md, "Parameters").
 // These are the user's inputs, shared by every contact of a material pair; per-contact
 // quantities live in ContactParams (params.hpp) and the history in ContactState (state.hpp).
 
 namespace granlab::contact {
 
-// The seven free parameters of the model and the variant switches (spec §2–3).
+// The seven free parameters of the model and the variant switches (docs/contact-model.md,
+// "Parameters").
 struct ModelParams {
   double E = 1.0e8;      // particle modulus [Pa]; K_n = 2 r̄ E (Table 1)
   double xi = 1.5;       // stiffness ratio K_n / K_s [-]
@@ -19,7 +21,7 @@ struct ModelParams {
   bool equal_stiffness = false;  // K_r = K_t = ¼ K_n R² (the paper's Fig. 19 variant)
 };
 
-// How spheres touch the planar walls (spec §3, "Ball–wall contacts"). The paper's walls are
+// How spheres touch the planar walls (docs/contact-model.md, "Walls"). The paper's walls are
 // frictionless: by default a wall contact is a normal spring only, with K_n from the same
 // rule as between spheres with r̄ → 2 r_i (a plane is a sphere of infinite radius).
 struct WallModel {

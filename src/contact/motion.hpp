@@ -1,6 +1,7 @@
 #pragma once
 // Relative motion of the two bodies at a contact over one time step (Eqs. 32–33), with the
-// conventions of spec §4: n points from j to i; all quantities are of i relative to j.
+// conventions of docs/contact-model.md, "Kinematics": n points from j to i; all quantities are
+// of i relative to j.
 // Inline: these run once per contact per step in the engine's force loop.
 
 #include <cmath>
@@ -19,7 +20,8 @@ struct BasicContactMotion {
   S du_n{0.0};          // overlap increment over the step [m] (> 0 = approach)
   VecOf<S> du_s;        // tangential displacement increment of i rel. j at the contact [m]
   VecOf<S> dtheta;      // relative rotation increment (ω_i − ω_j) Δt [rad] (Eq. 33)
-  S dspin{0.0};         // mean spin about n over the step, ½(ω_i + ω_j)·n Δt [rad] (§5)
+  S dspin{0.0};         // mean spin about n over the step, ½(ω_i + ω_j)·n Δt [rad]
+                        // (docs/contact-model.md, "History in a moving contact frame")
   S arm_i{0.0};         // branch length centre of i → contact point [m]
   S arm_j{0.0};         // branch length centre of j → contact point [m] (0 for a wall)
   S dt{0.0};            // time step [s]

@@ -58,7 +58,7 @@ inline HotParams hot_params(const contact::ContactParams& p) {
 }
 
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
-// the normal points from j to i (contact-model.md §4).
+// the normal points from j to i (docs/contact-model.md, "Kinematics").
 class PairTable {
  public:
   std::size_t size() const { return i.size(); }

@@ -63,7 +63,7 @@ bool pair_range(const PairArrays& a, std::size_t begin, std::size_t end) {
   const MinimumImage minimum_image(a.box);
   const double dt = a.dt, frac = a.max_overlap_fraction;
 
-  // One touching contact, through the one-contact law (contact-model.md §3–5).
+  // One touching contact, through the one-contact law (docs/contact-model.md, "The law, in order").
   auto one = [=](std::uint32_t k, const Vec3& d, double dist2) {
     const std::uint32_t i = ti[k], j = tj[k];
     const contact::ContactMotion m =

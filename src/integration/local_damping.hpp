@@ -1,7 +1,7 @@
 #pragma once
-// PFC-style local (non-viscous) damping (virtual-lab.md §1): per particle and per Cartesian
-// component, F_d = −α |F| sign(v) and M_d = −α |M| sign(ω), with F, M the unbalanced force
-// and moment and sign(0) = 0.
+// PFC-style local (non-viscous) damping (docs/engine.md, "Local damping"): per particle and per
+// Cartesian component, F_d = −α |F| sign(v) and M_d = −α |M| sign(ω), with F, M the unbalanced
+// force and moment and sign(0) = 0.
 
 #include <cmath>
 

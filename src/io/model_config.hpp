@@ -1,6 +1,6 @@
 #pragma once
 // The [model] and [wall] tables of a config file → contact::ModelParams / WallModel, with the
-// paper's values as defaults (spec contact-model.md §2) and the allowed ranges enforced.
+// paper's values as defaults (docs/contact-model.md, "Parameters") and the allowed ranges enforced.
 
 #include "contact/model.hpp"
 #include "io/toml_section.hpp"

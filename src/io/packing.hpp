@@ -1,5 +1,5 @@
 #pragma once
-// Reader of the benchmark packing files (shared/bench/README.md §1, "Input"): plain text, SI,
+// Reader of the benchmark packing files (docs/benchmark.md, "The packing file"): plain text, SI,
 //   line 1: Lx Ly Lz          the periodic box [0,Lx) × [0,Ly) × [0,Lz) [m]
 //   then:   x y z R            one sphere per line: centre [m] and radius [m]
 // Blank lines and lines starting with '#' are skipped.

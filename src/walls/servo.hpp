@@ -1,5 +1,5 @@
 #pragma once
-// PFC-style servo control of a wall to a target normal stress (virtual-lab.md §3).
+// PFC-style servo control of a wall to a target normal stress (docs/engine.md, "Walls and servo").
 //
 // Over one step a wall moving at speed v changes its force by k v Δt, with k the summed
 // normal stiffness of its contacts. Removing the fraction α_relax of the stress error
