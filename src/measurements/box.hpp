@@ -1,7 +1,8 @@
 #pragma once
-// The sample box: the inner faces of the six walls (spec virtual-lab.md §1: six rigid planar
-// walls, axis-aligned). Axis convention of the lab (spec §3): z is axial (top/bottom walls,
-// σ1, ε1), y is the intermediate direction (σ2, ε2; fixed in PSC), x the minor one (σ3, ε3).
+// The sample box: the inner faces of the six walls (docs/lab.md, "Assembly": six rigid planar
+// walls, axis-aligned). Axis convention of the lab (docs/measurements.md, "Conventions"): z is
+// axial (top/bottom walls, σ1, ε1), y is the intermediate direction (σ2, ε2; fixed in PSC), x the
+// minor one (σ3, ε3).
 
 #include "core/vec3.hpp"
 

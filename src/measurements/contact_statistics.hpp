@@ -1,6 +1,7 @@
 #pragma once
-// Contact statistics of spec virtual-lab.md §4: fractions of contacts at the sliding, rolling
-// and twisting limits, and the unbalanced-force ratio used as the equilibrium criterion.
+// Contact statistics: fractions of contacts at the sliding, rolling and twisting limits, and the
+// unbalanced-force ratio used as the equilibrium criterion (docs/measurements.md, "Limit
+// fractions" and "Unbalanced-force ratio").
 
 #include <cstddef>
 #include <span>

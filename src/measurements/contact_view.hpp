@@ -15,13 +15,14 @@ struct ContactView {
   Vec3 point;           // contact point [m]
   Vec3 normal;          // unit contact normal (either sense: the fabric counts n and −n)
   Vec3 force;           // total contact force on i, F_n n + F_s [N] (used for its norm)
-  // Mobilisation ratios (value / cap) of contact-model.md Table 1, in [0, 1]:
+  // Mobilisation ratios (value / cap) of the caps of Table 1 (docs/contact-model.md, "Parameters"):
   double sliding_ratio = 0.0;   // |F_s| / (μ F_n)
   double rolling_ratio = 0.0;   // |M_r| / (ζ_c F_n R / 4)
   double twisting_ratio = 0.0;  // |M_t| / (0.65 μ F_n R)
 };
 
-// Spec virtual-lab.md §4: a contact is "at the limit" when its ratio exceeds 0.99 of the cap.
+// A contact is "at the limit" when its ratio exceeds 0.99 of the cap (docs/measurements.md,
+// "Limit fractions").
 inline constexpr double kLimitRatio = 0.99;
 
 // value / cap, with a zero cap (μ = 0, β = 0 or F_n = 0) read as 0 when the value is 0 too

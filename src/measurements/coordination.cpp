@@ -25,7 +25,7 @@ Coordination coordination(std::span<const ContactView> contacts, std::size_t par
     if (d == 0) ++cn.no_contact;
     if (d == 1) ++cn.one_contact;
   }
-  // spec §4: CN = (2C − N1)/(N − N0 − N1)
+  // CN = (2C − N1)/(N − N0 − N1)
   const std::size_t active = particle_count - cn.no_contact - cn.one_contact;
   if (active > 0) {
     cn.mechanical = static_cast<double>(2 * cn.contacts - cn.one_contact) /

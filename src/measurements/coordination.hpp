@@ -1,5 +1,5 @@
 #pragma once
-// Mechanical coordination number (spec virtual-lab.md §4; Thornton 2000):
+// Mechanical coordination number (docs/measurements.md, "Coordination number"; Thornton 2000):
 //   CN = (2C − N1) / (N − N0 − N1)
 // over particle–particle contacts, C contacts, N particles, N0 and N1 the particles with 0 and
 // 1 contact. It equals the mean number of contacts of the particles that have at least two

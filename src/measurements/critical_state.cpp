@@ -35,7 +35,7 @@ CriticalStateLine fit_critical_state_line(std::span<const CriticalStatePoint> po
     syy += dy * dy;
   }
   if (!(sxx > 0.0)) throw Error("critical state fit: all points have the same p, no line fits");
-  // spec §5: e = Γ − λ log10(p / 1 kPa): slope −λ, intercept Γ.
+  // e = Γ − λ log10(p / 1 kPa): slope −λ, intercept Γ.
   CriticalStateLine line;
   const double slope = sxy / sxx;
   line.lambda = -slope;

@@ -1,5 +1,5 @@
 #pragma once
-// Critical-state line (spec virtual-lab.md §5): least-squares fit of
+// Critical-state line (docs/measurements.md, "Critical-state line"): least-squares fit of
 //   e_cs = Γ − λ log10(p / 1 kPa)
 // through the critical-state points (p, e) of the runs of one β.
 

@@ -48,7 +48,8 @@ Fabric contact_fabric(std::span<const ContactView> contacts, const WallBox& box,
                       const FabricOptions& options) {
   Fabric f;
   for (const ContactView& c : contacts) {
-    // spec §5: only contacts farther than 2 d_max from every wall.
+    // Only contacts farther than the exclusion distance (the lab: 2 d_max) from every wall
+    // (docs/measurements.md, "Fabric").
     if (box.distance_to_walls_m(c.point) < options.wall_exclusion_m) {
       ++f.excluded_near_wall;
       continue;

@@ -1,8 +1,8 @@
 #pragma once
-// Contact-normal fabric (spec virtual-lab.md §5): rose diagrams of the contact normals
+// Contact-normal fabric (docs/measurements.md, "Fabric"): rose diagrams of the contact normals
 // projected on the x–z and x–y planes, in 5° bins over 0–360°, for all contacts and for those
 // at the sliding, rolling and twisting limits, counting only contacts farther than a given
-// distance (spec: 2 d_max) from every wall, as fractions of all counted contacts.
+// distance (the lab: 2 d_max) from every wall, as fractions of all counted contacts.
 
 #include <array>
 #include <cstddef>
@@ -35,7 +35,7 @@ struct Fabric {
 };
 
 struct FabricOptions {
-  double wall_exclusion_m = 0.0;  // spec: 2 d_max; a contact point closer than this to any
+  double wall_exclusion_m = 0.0;  // the lab: 2 d_max; a contact point closer than this to any
                                   // wall plane is not counted
   // A normal whose projection on a plane is shorter than this (it is nearly perpendicular to
   // the plane, so its in-plane angle is meaningless) is left out of THAT plane's rose only.

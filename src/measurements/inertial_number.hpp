@@ -1,7 +1,7 @@
 #pragma once
-// Inertial number (spec virtual-lab.md §3): I = ε̇ d̄ √(ρ/p) — the ratio of the time scale of
-// particle rearrangement under confinement p to that of the imposed deformation. Quasi-static
-// when I is well below 10⁻³ (the paper's loading: I ≈ 6 × 10⁻⁵).
+// Inertial number (docs/measurements.md, "Inertial number"): I = ε̇ d̄ √(ρ/p) — the ratio of the
+// time scale of particle rearrangement under confinement p to that of the imposed deformation.
+// Quasi-static when I is well below 10⁻³ (the paper's loading: I ≈ 6 × 10⁻⁵).
 
 namespace granlab::measurements {
 

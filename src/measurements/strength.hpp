@@ -1,7 +1,8 @@
 #pragma once
-// Strength of a shearing run (spec virtual-lab.md §5): peak friction angle = max of φ_m;
-// residual = mean of φ_m over the final strain window. The same final-window mean gives the
-// critical-state q, p, e and CN of a run (spec §5).
+// Strength of a shearing run (docs/measurements.md, "Strength window"): peak friction angle =
+// max of φ_m; residual = mean of φ_m over the final strain window. The same final-window mean
+// gives the critical-state q, p, e and CN of a run (docs/measurements.md, "Critical-state
+// window").
 
 #include <cstddef>
 #include <span>

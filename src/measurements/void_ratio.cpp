@@ -22,7 +22,7 @@ double void_ratio(double box_volume_m3, double solids_volume_m3) {
       << solids_volume_m3 << " m^3 must both be > 0";
     throw Error(s.str());
   }
-  return box_volume_m3 / solids_volume_m3 - 1.0;  // spec §4
+  return box_volume_m3 / solids_volume_m3 - 1.0;
 }
 
 double void_ratio(const WallBox& box, std::span<const double> radii_m) {

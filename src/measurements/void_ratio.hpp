@@ -1,5 +1,5 @@
 #pragma once
-// Void ratio of the sample (spec virtual-lab.md §4): e = V_box / V_solids − 1.
+// Void ratio of the sample (docs/measurements.md, "Void ratio"): e = V_box / V_solids − 1.
 
 #include <span>
 
@@ -10,7 +10,7 @@ namespace granlab::measurements {
 // Σ (4/3) π r³ over the radii [m] → [m³].
 double solids_volume_m3(std::span<const double> radii_m);
 
-// e = V_box / V_solids − 1 (spec §4). Throws granlab::Error if V_solids <= 0 or V_box <= 0.
+// e = V_box / V_solids − 1. Throws granlab::Error if V_solids <= 0 or V_box <= 0.
 double void_ratio(double box_volume_m3, double solids_volume_m3);
 double void_ratio(const WallBox& box, std::span<const double> radii_m);
 

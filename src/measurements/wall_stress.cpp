@@ -28,7 +28,7 @@ WallStress wall_stress(const WallForces& f, const WallBox& box) {
   check_box(box, "wall stress:");
   const double lx = box.length_m(0), ly = box.length_m(1), lz = box.length_m(2);
   WallStress s;
-  // spec §4: stress = wall force / current wall area, mean of the two opposite walls.
+  // Stress = wall force / current wall area, mean of the two opposite walls.
   s.sigma_1 = 0.5 * (f.z_lo + f.z_hi) / (lx * ly);
   s.sigma_2 = 0.5 * (f.y_lo + f.y_hi) / (lx * lz);
   s.sigma_3 = 0.5 * (f.x_lo + f.x_hi) / (ly * lz);
@@ -45,7 +45,7 @@ WallStress wall_stress(const WallForces& f, const WallBox& box) {
 WallStrain wall_strain(const WallBox& reference, const WallBox& current) {
   check_box(reference, "wall strain: reference");
   check_box(current, "wall strain: current");
-  // spec §4: engineering strain ε_i = −ΔL_i / L_i0, compression positive.
+  // Engineering strain ε_i = −ΔL_i / L_i0, compression positive.
   const auto eps = [&](int k) {
     return (reference.length_m(k) - current.length_m(k)) / reference.length_m(k);
   };

@@ -1,6 +1,7 @@
 #pragma once
-// Boundary stresses and strains of the sample (spec virtual-lab.md §4), from the six walls.
-// Compression positive for stresses and strains (soil-mechanics convention). Axes (spec §3):
+// Boundary stresses and strains of the sample (docs/measurements.md, "Boundary stresses and
+// strains"), from the six walls. Compression positive for stresses and strains (soil-mechanics
+// convention). Axes (docs/measurements.md, "Conventions"):
 // σ1 = σ_zz (axial, top/bottom walls), σ2 = σ_yy, σ3 = σ_xx — labelled by axis, not sorted.
 
 #include "measurements/box.hpp"
@@ -29,7 +30,7 @@ struct WallStress {
 // faces). Throws granlab::Error if a box side is not positive.
 WallStress wall_stress(const WallForces& forces, const WallBox& box);
 
-// Engineering strains relative to a reference box (spec §4: the start of shearing):
+// Engineering strains relative to a reference box (docs/measurements.md, "The start of shearing"):
 // ε_i = −ΔL_i / L_i0 = (L_i0 − L_i)/L_i0, compression positive.
 struct WallStrain {
   double eps_1 = 0.0;      // axial, z

@@ -1,4 +1,5 @@
-// Mechanical coordination number: the spec formula against hand counts and a brute definition.
+// Mechanical coordination number: the formula of docs/measurements.md, "Coordination number",
+// against hand counts and a brute definition.
 #include "measurements/coordination.hpp"
 
 #include <gtest/gtest.h>

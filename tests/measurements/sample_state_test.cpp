@@ -66,7 +66,8 @@ TEST(UnbalancedForce, RatioOfMeans) {
 }
 
 TEST(InertialNumber, PaperLoadingRate) {
-  // Spec §3: 0.1 %/min = 1.6667e-5 /s, d̄ = 0.21 mm, ρ = 2.655e13 kg/m³, p = 100 kPa:
+  // docs/measurements.md, "Inertial number": 0.1 %/min = 1.6667e-5 /s, d̄ = 0.21 mm,
+  // ρ = 2.655e13 kg/m³, p = 100 kPa:
   // I = 1.6667e-5 · 2.1e-4 · √(2.655e8) = 3.5e-9 · 16294.2 = 5.703e-5 (the paper's ≈ 6e-5).
   const double I = inertial_number(0.001 / 60.0, 0.21e-3, 2.655e13, 100e3);
   EXPECT_NEAR(I, 5.703e-5, 0.001e-5);

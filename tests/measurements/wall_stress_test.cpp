@@ -8,7 +8,7 @@
 using namespace granlab::measurements;
 
 namespace {
-// The paper's box (spec §1): 3.5 mm × 3.5 mm × 7.1 mm.
+// The paper's box (docs/lab.md, "Assembly"): 3.5 mm × 3.5 mm × 7.1 mm.
 const WallBox kBox{{0.0, 0.0, 0.0}, {3.5e-3, 3.5e-3, 7.1e-3}};
 }  // namespace
 
