@@ -1,4 +1,5 @@
-// The vertical stage, the alternation and isotropic compression (virtual-lab.md §2).
+// The vertical stage, the alternation and isotropic compression (docs/lab.md, "Vertical stage,
+// alternation and isotropic compression").
 #include <chrono>
 #include <fmt/format.h>
 

@@ -11,13 +11,14 @@ namespace granlab::lab {
 using io::KeyDoc;
 
 std::vector<double> preset_void_ratios(const std::string& sample) {
-  if (sample == "dense") return {0.73, 0.71, 0.69, 0.67, 0.65};  // virtual-lab.md §2
+  // docs/lab.md, "Under-compaction layers"
+  if (sample == "dense") return {0.73, 0.71, 0.69, 0.67, 0.65};
   if (sample == "loose") return {0.88, 0.87, 0.86, 0.85, 0.84};
   return {};
 }
 
 double preset_preparation_friction(const std::string& sample) {
-  return sample == "loose" ? 1.0 : 0.0;  // virtual-lab.md §2
+  return sample == "loose" ? 1.0 : 0.0;  // docs/lab.md, "Under-compaction layers"
 }
 
 namespace {

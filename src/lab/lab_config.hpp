@@ -1,8 +1,8 @@
 #pragma once
-// The configuration of one virtual-laboratory test (virtual-lab.md §1–4): assembly, contact
-// model, preparation (UCM), isotropic compression, shearing (CTC or PSC) and outputs. Every key
-// has the paper's value as its default; read_lab_config refuses unknown keys, wrong types,
-// out-of-range and inconsistent values before any work starts.
+// The configuration of one virtual-laboratory test (docs/lab.md, "Assembly" to "Shearing"):
+// assembly, contact model, preparation (UCM), isotropic compression, shearing (CTC or PSC) and
+// outputs. Every key has the paper's value as its default; read_lab_config refuses unknown keys,
+// wrong types, out-of-range and inconsistent values before any work starts.
 
 #include <cstdint>
 #include <string>
@@ -88,7 +88,7 @@ LabConfig read_lab_config_text(const std::string& text, const std::string& name)
 // The defaults (an empty file), with their documentation in `resolved`.
 LabConfig default_lab_config();
 
-// The UCM presets of virtual-lab.md §2.
+// The UCM presets (docs/lab.md, "Under-compaction layers").
 std::vector<double> preset_void_ratios(const std::string& sample);
 double preset_preparation_friction(const std::string& sample);
 

@@ -48,7 +48,7 @@ void LabSession::warn(const std::string& message) {
 
 contact::ModelParams preparation_model(const LabConfig& cfg) {
   contact::ModelParams m = cfg.model;
-  m.beta = 0.0;  // virtual-lab.md §2: β = 0 during preparation
+  m.beta = 0.0;  // β = 0 during preparation (docs/lab.md, "Under-compaction layers")
   m.mu = cfg.preparation.mu;
   return m;
 }

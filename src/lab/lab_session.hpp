@@ -64,7 +64,7 @@ class LabSession {
 };
 
 // The contact law of the preparation: the test's E, ξ, ζ_c and dashpots with β = 0 and the
-// preparation friction (virtual-lab.md §2).
+// preparation friction (docs/lab.md, "Under-compaction layers").
 contact::ModelParams preparation_model(const LabConfig& cfg);
 
 // The engine settings of a test.

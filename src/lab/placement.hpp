@@ -1,9 +1,9 @@
 #pragma once
-// Random non-overlapping placement of spheres in an axis-aligned box (spec virtual-lab.md §2:
-// each UCM layer is generated at random non-overlapping positions above the existing assembly,
-// then compressed). Random sequential addition: each sphere is tried at uniformly random
-// centres until it overlaps neither a sphere already placed nor an existing one; a cell grid
-// keeps each trial O(1). Lengths in metres.
+// Random non-overlapping placement of spheres in an axis-aligned box (docs/lab.md,
+// "Under-compaction layers": each UCM layer is generated at random non-overlapping positions
+// above the existing assembly, then compressed). Random sequential addition: each sphere is tried
+// at uniformly random centres until it overlaps neither a sphere already placed nor an existing
+// one; a cell grid keeps each trial O(1). Lengths in metres.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Particle size distributions (spec virtual-lab.md §1, the paper's Fig. 9): how the diameters of
+// Particle size distributions (docs/lab.md, "Assembly"; the paper's Fig. 9): how the diameters of
 // an assembly are drawn, and the gradation statistics (D10, D50, D60, C_u, % finer by weight) of
 // a generated set. Diameters in metres throughout.
 
@@ -19,7 +19,7 @@ struct PsdRow {
 };
 
 // A particle size distribution. Two kinds:
-//  - uniform by number between d_min and d_max (spec §1 default 0.16–0.26 mm);
+//  - uniform by number between d_min and d_max (default 0.16–0.26 mm, docs/lab.md, "Assembly");
 //  - a table of (diameter, % finer by weight). The % finer is interpolated LINEARLY IN DIAMETER
 //    between rows, i.e. the mass density per unit diameter is constant within each row interval;
 //    the number density is then ∝ mass density / d³ (a particle of diameter d has mass ∝ d³),
@@ -28,7 +28,8 @@ struct PsdRow {
 //    the smallest diameter of the set) and the last at 100 % (the largest).
 class Psd {
  public:
-  // Default: uniform by number in 0.16–0.26 mm (spec §1: C_u = 1.30, D50 = 0.226 mm).
+  // Default: uniform by number in 0.16–0.26 mm (C_u = 1.30, D50 = 0.226 mm; docs/lab.md,
+  // "Assembly").
   Psd();
 
   // Throws granlab::Error unless 0 < d_min_m <= d_max_m.
@@ -68,7 +69,8 @@ struct Gradation {
   double d10_m = 0.0;
   double d50_m = 0.0;
   double d60_m = 0.0;
-  double cu = 0.0;  // coefficient of uniformity C_u = D60 / D10 (spec §1)
+  double cu = 0.0;  // coefficient of uniformity C_u = D60 / D10 (docs/measurements.md,
+                    // "Particle generation")
 };
 Gradation gradation(std::span<const double> diameters_m);
 

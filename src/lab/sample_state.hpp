@@ -1,6 +1,7 @@
 #pragma once
-// One measurement of the sample in the engine (virtual-lab.md §4): strains, stresses, void
-// ratio, coordination, limit fractions, energies per unit volume, equilibrium indicators.
+// One measurement of the sample in the engine (docs/measurements.md, "Sample state"): strains,
+// stresses, void ratio, coordination, limit fractions, energies per unit volume, equilibrium
+// indicators.
 // Everything a history row of the lab holds.
 
 #include <string>
@@ -15,8 +16,8 @@
 
 namespace granlab::lab {
 
-// What shearing is measured against (virtual-lab.md §4: strains relative to the start of
-// shearing; energies per unit volume of the sample then).
+// What shearing is measured against (docs/measurements.md, "The start of shearing": strains
+// relative to the start of shearing; energies per unit volume of the sample then).
 struct ShearReference {
   measurements::WallBox box;   // wall faces at the start of shearing
   double volume_m3 = 0.0;      // sample volume then

@@ -1,4 +1,4 @@
-// Conventional triaxial (CTC) and plane-strain (PSC) compression (virtual-lab.md §3).
+// Conventional triaxial (CTC) and plane-strain (PSC) compression (docs/lab.md, "Shearing").
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -18,7 +18,8 @@ void shear_stage(LabSession& s) {
   const std::int64_t step0 = sim.step_count();
   const double dt = sim.config().dt;
 
-  // Reference: strains and energies are counted from here (§4).
+  // Reference: strains and energies are counted from here (docs/measurements.md, "The start of
+  // shearing").
   s.reference.box = wall_box(sim);
   s.reference.volume_m3 = s.reference.box.volume_m3();
   s.reference.strain_rate = S.strain_rate;

@@ -1,5 +1,5 @@
 #pragma once
-// The stages of a virtual-laboratory test (virtual-lab.md §2–3), in order:
+// The stages of a virtual-laboratory test (docs/lab.md, "Stages and their end criteria"), in order:
 //   prepare_ucm → vertical_stage → assign_test_model → isotropic_stage → shear_stage
 // Each ends on a stated criterion and appends its StageReport to the session.
 
@@ -27,22 +27,26 @@ struct EquilibriumCriteria {
 };
 StageReport equilibrate(LabSession& s, const std::string& stage, const EquilibriumCriteria& c);
 
-// Multi-layer under-compaction (§2): layer after layer generated loose above the assembly, the
-// whole assembly compressed by the top wall to the layer's target void ratio, then brought to
-// equilibrium. Creates the simulation (β = 0, preparation friction).
+// Multi-layer under-compaction (docs/lab.md, "Under-compaction layers"): layer after layer
+// generated loose above the assembly, the whole assembly compressed by the top wall to the
+// layer's target void ratio, then brought to equilibrium. Creates the simulation (β = 0,
+// preparation friction).
 void prepare_ucm(LabSession& s);
 
-// Move the top wall wall until the vertical stress is preparation.vertical_stress (§2).
+// Move the top wall until the vertical stress is preparation.vertical_stress (docs/lab.md,
+// "Vertical stage, alternation and isotropic compression").
 void vertical_stage(LabSession& s);
 
-// "Alternation" (§2): β and μ of the test assigned to every contact.
+// "Alternation" (docs/lab.md, "Vertical stage, alternation and isotropic compression"): β and μ
+// of the test assigned to every contact.
 void assign_test_model(LabSession& s);
 
-// All six walls servo-controlled to σ3 and the assembly brought to equilibrium (§2).
+// All six walls servo-controlled to σ3 and the assembly brought to equilibrium (docs/lab.md,
+// "Vertical stage, alternation and isotropic compression").
 void isotropic_stage(LabSession& s);
 
-// CTC or PSC to shear.final_strain (§3). Sets the session's ShearReference and restarts the
-// energy ledger at the start of shearing.
+// CTC or PSC to shear.final_strain (docs/lab.md, "Shearing"). Sets the session's ShearReference
+// and restarts the energy ledger at the start of shearing.
 void shear_stage(LabSession& s);
 
 }  // namespace granlab::lab

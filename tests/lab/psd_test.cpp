@@ -45,7 +45,7 @@ TEST(Random, StandardEngineAndPortableUniform) {
 }
 
 TEST(Psd, DefaultUniformMatchesSpecGradation) {
-  // Spec §1: uniform by number in 0.16–0.26 mm gives C_u = 1.30, D50 = 0.226 mm.
+  // docs/lab.md, "Assembly": uniform by number in 0.16–0.26 mm gives C_u = 1.30, D50 = 0.226 mm.
   const std::vector<double> d = generate_diameters(Psd{}, 10000, 2024);
   ASSERT_EQ(d.size(), 10000u);
   EXPECT_GE(*std::min_element(d.begin(), d.end()), 0.16e-3);
