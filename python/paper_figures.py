@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The paper's run-based figures (Jiang, Shen & Wang 2015; shared/spec/figures.md).
+"""The paper's run-based figures (Jiang, Shen & Wang 2015; docs/figures.md).
 
 usage: paper_figures.py FIG DIR — FIG one of 9 10 11 12 13 14 15 16 17 19 20; reads the CSVs
 that `granlab figure FIG --runs RUNS --out DIR` wrote into DIR (docs/figures.md) and writes the

@@ -1,7 +1,8 @@
 #pragma once
-// Energy partition over a shear test (spec virtual-lab.md §5; paper Fig. 20): stored elastic
-// energy by direction (change since the start of shearing), dissipation by mechanism
-// (cumulative), each as a share of the boundary work W. All energies are densities [J/m³].
+// Energy partition over a shear test (docs/figures.md, "Energy partition"; paper Fig. 20):
+// stored elastic energy by direction (change since the start of shearing), dissipation by
+// mechanism (cumulative), each as a share of the boundary work W. All energies are densities
+// [J/m³].
 
 #include <vector>
 

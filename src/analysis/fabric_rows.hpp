@@ -1,5 +1,5 @@
 #pragma once
-// Contact-normal fabric of a run (spec virtual-lab.md §5; paper Fig. 15): the rows of
+// Contact-normal fabric of a run (docs/figures.md, "Fabric at peak"; paper Fig. 15): the rows of
 // fabric.csv (docs/outputs.md: step, eps_1, plane xz|xy, set all|sliding|rolling|twisting,
 // contacts, bin00..bin71 — 5° bins of the symmetric rose, fractions of all counted contacts),
 // and the selection of the rows at a chosen axial strain (e.g. the peak).

@@ -15,8 +15,8 @@ using RunList = std::vector<const RunInfo*>;
 // The most common ζ_c among the runs with the standard model (ties: the smallest); NaN if none.
 double common_zeta_c(const std::vector<RunInfo>& runs);
 
-// The runs of the main test matrix (spec §6): standard model, ζ_c = common_zeta_c, test kind
-// `test` ("" = any).
+// The runs of the main test matrix (docs/figures.md, "Which runs a figure uses"): standard
+// model, ζ_c = common_zeta_c, test kind `test` ("" = any).
 RunList matrix_runs(const std::vector<RunInfo>& runs, const std::string& test);
 
 // For each target, the nearest value present (each value at most once, in target order).

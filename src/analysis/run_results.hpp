@@ -1,7 +1,8 @@
 #pragma once
-// Per-run results for the figures (spec virtual-lab.md §5, "Strength" and "Critical state"),
-// recomputed from the shear rows of history.csv with granlab::measurements (the same
-// definitions as summary.json), or taken from summary.json when the run has no shear rows.
+// Per-run results for the figures (docs/measurements.md, "Strength window" and "Critical-state
+// window"), recomputed from the shear rows of history.csv with granlab::measurements (the same
+// definitions as summary.json), or taken from summary.json when the run has fewer than two shear
+// rows.
 
 #include <string>
 #include <vector>

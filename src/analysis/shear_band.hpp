@@ -1,6 +1,6 @@
 #pragma once
-// Shear-band void ratio of a sample (spec virtual-lab.md §4 "the void ratio inside a shear
-// band (PSC)"; paper Fig. 12), from one particle snapshot.
+// Shear-band void ratio of a sample (docs/figures.md, "Shear band"; paper Fig. 12), from one
+// particle snapshot.
 //
 // 1. Measurement spheres of radius R = `sphere_radius_diameters` × mean diameter on a regular
 //    grid of spacing `spacing_radii` × R, every sphere at least one mean diameter inside the

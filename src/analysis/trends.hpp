@@ -1,6 +1,6 @@
 #pragma once
-// Computed checks of the qualitative trends of shared/spec/figures.md ("What the paper reports,
-// qualitatively") on a set of runs. Each check states its definition, its verdict ("yes", "no"
+// Computed checks of the paper's qualitative trends (docs/figures.md, "The paper's qualitative
+// trends") on a set of runs. Each check states its definition, its verdict ("yes", "no"
 // or "n/a" when the runs needed are missing) and the evidence (counts, numbers). Nothing here
 // compares with the paper's numbers.
 
@@ -12,7 +12,7 @@
 namespace granlab::analysis {
 
 struct TrendCheck {
-  std::string claim;       // the trend of figures.md
+  std::string claim;       // the trend, as docs/figures.md lists it
   std::string definition;  // how it is computed
   std::string verdict;     // "yes", "no", "partly", "n/a"
   std::string evidence;    // e.g. "5 of 6 groups increase"

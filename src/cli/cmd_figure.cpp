@@ -1,5 +1,5 @@
 // `granlab figure N [N...] --runs DIR [--out DIR]`, `granlab figure all --runs DIR --out DIR`,
-// `granlab figure report --runs DIR --out DIR` — the paper's figures (shared/spec/figures.md)
+// `granlab figure report --runs DIR --out DIR` — the paper's figures (docs/figures.md)
 // as PNG with the CSV behind each. Figs. 4 and 6 are the theory curves (src/theory), Fig. 7 the
 // single-contact responses (write_fig7); Figs. 9–20 come from run folders found under --runs
 // (src/analysis writes the CSVs, python/paper_figures.py draws them). See docs/figures.md.

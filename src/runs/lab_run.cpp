@@ -47,8 +47,8 @@ std::vector<io::Column> fabric_columns() {
   return c;
 }
 
-// The contact-normal roses (virtual-lab.md §5) of the current state, 8 rows: x–z and x–y
-// planes × all, sliding, rolling, twisting; contacts within 2 d_max of a wall left out.
+// The contact-normal roses (docs/measurements.md, "Fabric") of the current state, 8 rows: x–z
+// and x–y planes × all, sliding, rolling, twisting; contacts within 2 d_max of a wall left out.
 void write_fabric_rows(io::HistoryWriter& out, const engine::Simulation& sim, double eps_1) {
   const auto& r = sim.particles().radius;
   const double d_max = 2.0 * *std::max_element(r.begin(), r.end());
