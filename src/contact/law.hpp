@@ -1,7 +1,7 @@
 #pragma once
 // The Jiang–Shen–Wang (2015) contact law (Table 1), as small pure functions per direction,
-// composed in the fixed order of spec §3: carry history → normal → tangential → rolling →
-// twisting, each using the new elastic normal force.
+// composed in the fixed order of docs/contact-model.md, "The law, in order": carry history →
+// normal → tangential → rolling → twisting, each using the new elastic normal force.
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ namespace granlab::contact {
 // once with the same IEEE operations per lane, i.e. the same bits as one at a time. Branches
 // are per-lane selections: select(m, a, b); any_lane only skips work that no lane needs.
 
-// Energy dissipated in one step, per mechanism [J] (Eqs. 37–40, spec §6).
+// Energy dissipated in one step, per mechanism [J] (Eqs. 37–40; docs/contact-model.md, "Energy").
 template <class S>
 struct BasicDissipation {
   S plastic_s{0.0};  // tangential sliding
@@ -102,7 +102,7 @@ template <class V>
   if (!any_lane(over)) return over;
   const S trial = lane_sqrt(trial2);
   F = select(over, F * (cap / trial), F);  // scaled back onto the cap: the excess is plastic
-  // spec §6: D_p += F_cap (|F_trial| − F_cap)/K
+  // D_p += F_cap (|F_trial| − F_cap)/K (docs/contact-model.md, "Energy")
   if (plastic) *plastic = select(over, *plastic + cap * (trial - cap) / K, *plastic);
   return over;
 }
@@ -120,7 +120,8 @@ template <class S>
   return over;
 }
 
-// --- carrying the history with the contact (spec §5) ------------------------------------------
+// --- carrying the history with the contact (docs/contact-model.md, "History in a moving
+// contact frame") ------------------------------------------------------------------------------
 
 namespace detail {
 
@@ -157,7 +158,8 @@ template <class V>
 
 }  // namespace detail
 
-// Rotate the stored tangential force and rolling moment with the contact (spec §5): by the
+// Rotate the stored tangential force and rolling moment with the contact (docs/contact-model.md,
+// "History in a moving contact frame"): by the
 // minimal rotation taking the previous normal a onto the new normal b = n, then about b by
 // φ = dspin; they are then projected exactly onto the tangent plane with their lengths kept
 // (to rounding). The stored vectors are tangent to a (the law keeps them so), which makes the
@@ -258,7 +260,7 @@ template <bool Energy, bool Dashpots, class S>
   S* const viscous = d ? &d->viscous : nullptr;
   const V& n = m.n;
 
-  carry_history(s, n, m.dspin);  // spec §5
+  carry_history(s, n, m.dspin);  // docs/contact-model.md, "History in a moving contact frame"
 
   // Normal (Table 1, row 1).
   BasicNormalForce<S> fn;
@@ -291,8 +293,9 @@ template <bool Energy, bool Dashpots, class S>
                                             p.twist_cap_per_Fn * fn.elastic, p.c_t, inv_dt,
                                             d ? &d->plastic_t : nullptr, viscous);
 
-  // Forces and moments on i and j (spec §4): T_i = (−r'_i n) × F_s + M, T_j = (r'_j n) ×
-  // (−F_s) − M, both from the one cross product n × F_s.
+  // Forces and moments on i and j (docs/contact-model.md, "Forces and moments"):
+  // T_i = (−r'_i n) × F_s + M, T_j = (r'_j n) × (−F_s) − M, both from the one cross product
+  // n × F_s.
   r.force_i = r.F_n * n + r.F_s;
   const V moment_i = r.M_r + r.M_t * n;
   const V nxF = cross(n, r.F_s);

@@ -1,6 +1,7 @@
 #pragma once
-// The energy ledger (contact-model.md §6): stored, dissipated and supplied energy of the whole
-// system, summed over sphere–sphere contacts, wall contacts, particles and walls. All [J].
+// The energy ledger (docs/engine.md, "Energy ledger"): stored, dissipated and supplied energy
+// of the whole system, summed over sphere–sphere contacts, wall contacts, particles and walls.
+// All [J].
 //
 //   W + W_g + W_model = ΔE_e + D_p + D_d + D_v + ΔE_k
 //

@@ -1,4 +1,4 @@
-// Multi-layer under-compaction (virtual-lab.md §2; Jiang et al. 2003).
+// Multi-layer under-compaction (docs/lab.md, "Under-compaction layers"; Jiang et al. 2003).
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>

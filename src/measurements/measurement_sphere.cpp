@@ -52,7 +52,7 @@ SphereVoidRatio sphere_void_ratio(const Vec3& centre, double radius_m,
     if (std::abs(dx.x) >= reach || std::abs(dx.y) >= reach || std::abs(dx.z) >= reach) continue;
     out.solid_volume_m3 += sphere_intersection_volume_m3(radius_m, radii_m[k], norm(dx));
   }
-  // spec §4: e = (V_meas − V_solid)/V_solid
+  // e = (V_meas − V_solid)/V_solid
   out.void_ratio = out.solid_volume_m3 > 0.0
                        ? (out.sphere_volume_m3 - out.solid_volume_m3) / out.solid_volume_m3
                        : std::numeric_limits<double>::infinity();

@@ -1,5 +1,5 @@
 #pragma once
-// Measurement spheres (spec virtual-lab.md §2 uniformity check, §4): the void ratio inside a
+// Measurement spheres (docs/measurements.md, "Measurement spheres"): the void ratio inside a
 // sphere from the EXACT sphere–sphere intersection volumes.
 
 #include <cstddef>
@@ -31,8 +31,9 @@ SphereVoidRatio sphere_void_ratio(const Vec3& centre, double radius_m,
                                   std::span<const Vec3> positions,
                                   std::span<const double> radii_m);
 
-// The uniformity check of spec §2: about 20 measurement spheres of about 800 particles each,
-// spread over the sample, must have void ratios within ±10 % of their mean.
+// The uniformity check (docs/measurements.md, "Uniformity check"): about 20 measurement spheres
+// of about 800 particles each, spread over the sample, must have void ratios within ±10 % of
+// their mean.
 struct UniformityOptions {
   std::size_t sphere_count = 20;             // factored exactly as nx·ny·nz (see .cpp)
   double particles_per_sphere = 800.0;       // target particle count per sphere

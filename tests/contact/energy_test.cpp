@@ -1,5 +1,6 @@
-// Per-contact energy balance (Eqs. 37–40, spec §6): the work done on the contact by the
-// relative motion equals the change of stored elastic energy plus the dissipation.
+// Per-contact energy balance (Eqs. 37–40; docs/contact-model.md, "Energy"): the work done on the
+// contact by the relative motion equals the change of stored elastic energy plus the
+// dissipation.
 #include <gtest/gtest.h>
 
 #include <cmath>

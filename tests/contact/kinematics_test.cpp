@@ -1,6 +1,7 @@
-// The law driven by sphere kinematics (Eqs. 32–33, spec §4–5): rigid-body motions produce no
-// new forces, rolling without slip produces no slip, swapping i and j gives the same physics,
-// energy accounting does not change the forces.
+// The law driven by sphere kinematics (Eqs. 32–33; docs/contact-model.md, "Kinematics" and
+// "History in a moving contact frame"): rigid-body motions produce no new forces, rolling
+// without slip produces no slip, swapping i and j gives the same physics, energy accounting does
+// not change the forces.
 #include <gtest/gtest.h>
 
 #include <cmath>

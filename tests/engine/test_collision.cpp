@@ -12,9 +12,9 @@ namespace granlab::engine {
 namespace {
 
 // The restitution the linear spring–dashpot gives when the total normal force may not be
-// tensile (contact-model.md §3): the oscillator u'' = −ω² u − 2ζω u' (u = overlap, starting
-// at u = 0 with u' = v0) separates as soon as K u + c u' = 0, not at u = 0. Solved here
-// independently of the engine by bisection on the closed-form solution.
+// tensile (docs/contact-model.md, "The law, in order"): the oscillator u'' = −ω² u − 2ζω u'
+// (u = overlap, starting at u = 0 with u' = v0) separates as soon as K u + c u' = 0, not at
+// u = 0. Solved here independently of the engine by bisection on the closed-form solution.
 double clipped_restitution(double K, double c, double m_red) {
   const double w0 = std::sqrt(K / m_red), zeta = c / (2.0 * std::sqrt(K * m_red));
   const double wd = w0 * std::sqrt(1.0 - zeta * zeta);
