@@ -2,21 +2,16 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
-#include <spawn.h>
 #include <sstream>
-#include <sys/wait.h>
 #include <thread>
 
 #include "core/error.hpp"
 #include "io/json_writer.hpp"
-
-extern char** environ;
+#include "runs/worker_pool.hpp"
 
 namespace granlab::runs {
 
@@ -86,26 +81,6 @@ struct Task {
   double seconds = 0.0;
   std::string message;
 };
-
-pid_t spawn(const std::string& binary, const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> argv{binary};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargv;
-  for (auto& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  const std::string log_path = log.string();
-  posix_spawn_file_actions_addopen(&fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, binary.c_str(), &fa, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0)
-    throw Error(fmt::format("campaign: cannot start the worker {}: {}", binary, std::strerror(rc)));
-  return pid;
-}
 
 bool prepared_ready(const fs::path& dir, const std::string& prep_text) {
   return fs::exists(dir / "prepared.state") && fs::exists(dir / "prepared.state.stage") &&
@@ -276,7 +251,7 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     fs::create_directories(t.dir);
     io::write_text_file_atomic((t.dir / "config.toml").string(), t.config_text);
     if (t.is_prep) io::write_text_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
-    t.pid = spawn(opt.binary, t.args, t.dir / "run.log");
+    t.pid = spawn_worker(opt.binary, t.args, (t.dir / "run.log").string());
     t.started = Clock::now();
     t.state = Task::running;
     ++running;
@@ -317,17 +292,16 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     bool changed = false;
     for (auto& t : tasks) {
       if (t.state != Task::running) continue;
-      int st = 0;
-      const pid_t w = waitpid(t.pid, &st, WNOHANG);
-      if (w == 0) continue;
+      const std::optional<WorkerExit> exit = poll_worker(t.pid);
+      if (!exit) continue;
       --running;
       changed = true;
       t.seconds = std::chrono::duration<double>(Clock::now() - t.started).count();
-      const bool exited_ok = w == t.pid && WIFEXITED(st) && WEXITSTATUS(st) == 0;
+      const bool exited_ok = exit->ok();
       const std::string why =
-          w != t.pid ? "lost the worker process"
-          : WIFSIGNALED(st) ? fmt::format("killed by signal {}; {}", WTERMSIG(st), last_line(t.dir / "run.log"))
-                            : fmt::format("exit status {}: {}", WEXITSTATUS(st), last_line(t.dir / "run.log"));
+          exit->lost       ? "lost the worker process"
+          : exit->signaled ? fmt::format("killed by signal {}; {}", exit->signal, last_line(t.dir / "run.log"))
+                           : fmt::format("exit status {}: {}", exit->status, last_line(t.dir / "run.log"));
       if (t.is_prep) {
         const bool ok = exited_ok && fs::exists(t.dir / "prepared.state");
         t.state = ok ? Task::ok : Task::failed;
