@@ -20,6 +20,7 @@ option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: AVX packs 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
@@ -64,7 +65,8 @@ file(WRITE ${CMAKE_BINARY_DIR}/module_graph.txt "")
 granlab_module(core)
 granlab_module(contact DEPS granlab_core)
 granlab_module(theory)
-granlab_module(io DEPS granlab_core granlab_contact fmt::fmt PkgConfig::TOMLPP)
+granlab_module(io DEPS granlab_core granlab_contact fmt::fmt PkgConfig::TOMLPP
+               nlohmann_json::nlohmann_json)
 granlab_module(neighbour DEPS granlab_core OpenMP::OpenMP_CXX)
 granlab_module(walls DEPS granlab_core)
 granlab_module(integration DEPS granlab_core OpenMP::OpenMP_CXX)

@@ -18,7 +18,7 @@ endfunction()
 
 granlab_test(core granlab_core)
 granlab_test(contact granlab_contact)
-granlab_test(theory granlab_theory)
+granlab_test(theory granlab_theory nlohmann_json::nlohmann_json)
 granlab_test(io granlab_io)
 granlab_test(neighbour granlab_neighbour)
 granlab_test(walls granlab_walls)

@@ -9,7 +9,7 @@
 #include "analysis/run_results.hpp"
 #include "analysis/trends.hpp"
 #include "core/error.hpp"
-#include "io/json_writer.hpp"
+#include "io/text_file.hpp"
 #include "measurements/void_ratio.hpp"
 
 namespace granlab::analysis {

@@ -19,22 +19,22 @@ namespace {
 
 // Identity values: summary.json first (the run's own record), config.resolved.toml as the
 // fallback for folders written before summary.json carried them.
+// (A summary value that is absent reads as NaN, "" or nullopt: io/run_summary.hpp.)
 struct Lookup {
-  const FlatJson& summary;
   toml::table config;
 
-  double number(const std::string& key, const char* toml_path, double fallback) const {
-    if (auto v = summary.number(key)) return *v;
+  double number(double summary, const char* toml_path, double fallback) const {
+    if (!std::isnan(summary)) return summary;
     if (auto v = config.at_path(toml_path).value<double>()) return *v;
     return fallback;
   }
-  std::string text(const std::string& key, const char* toml_path, const std::string& fallback) const {
-    if (auto v = summary.string(key)) return *v;
+  std::string text(const std::string& summary, const char* toml_path, const std::string& fallback) const {
+    if (!summary.empty()) return summary;
     if (auto v = config.at_path(toml_path).value<std::string>()) return *v;
     return fallback;
   }
-  bool flag(const std::string& key, const char* toml_path, bool fallback) const {
-    if (auto v = summary.boolean(key)) return *v;
+  bool flag(std::optional<bool> summary, const char* toml_path, bool fallback) const {
+    if (summary) return *summary;
     if (auto v = config.at_path(toml_path).value<bool>()) return *v;
     return fallback;
   }
@@ -58,8 +58,9 @@ RunInfo load_run(const std::string& dir, const std::string& name) {
   RunInfo r;
   r.dir = dir;
   r.name = name;
-  r.summary = read_flat_json((fs::path(dir) / "summary.json").string());
-  Lookup look{r.summary, {}};
+  r.summary = io::read_run_summary((fs::path(dir) / "summary.json").string());
+  const io::RunSummary& sum = r.summary;
+  Lookup look;
   const fs::path config = fs::path(dir) / "config.resolved.toml";
   if (fs::exists(config)) {
     try {
@@ -68,18 +69,18 @@ RunInfo load_run(const std::string& dir, const std::string& name) {
       throw Error(fmt::format("{}: {}", config.string(), e.what()));
     }
   }
-  r.test = look.text("test", "shear.test", "ctc");
-  r.sample = look.text("sample", "preparation.sample", "custom");
-  r.beta = look.number("beta", "model.beta", std::nan(""));
-  r.zeta_c = look.number("zeta_c", "model.zeta_c", std::nan(""));
-  r.mu = look.number("mu", "model.mu", std::nan(""));
-  r.rolling = look.flag("rolling", "model.rolling", true);
-  r.twisting = look.flag("twisting", "model.twisting", true);
-  r.equal_stiffness = look.flag("equal_stiffness", "model.equal_stiffness", false);
-  r.sigma3_Pa = look.number("sigma3", "isotropic.sigma3", std::nan(""));
+  r.test = look.text(sum.test, "shear.test", "ctc");
+  r.sample = look.text(sum.sample, "preparation.sample", "custom");
+  r.beta = look.number(sum.beta, "model.beta", std::nan(""));
+  r.zeta_c = look.number(sum.zeta_c, "model.zeta_c", std::nan(""));
+  r.mu = look.number(sum.mu, "model.mu", std::nan(""));
+  r.rolling = look.flag(sum.rolling, "model.rolling", true);
+  r.twisting = look.flag(sum.twisting, "model.twisting", true);
+  r.equal_stiffness = look.flag(sum.equal_stiffness, "model.equal_stiffness", false);
+  r.sigma3_Pa = look.number(sum.sigma3, "isotropic.sigma3", std::nan(""));
   r.e_ini_target = std::nan("");
-  if (auto v = r.summary.number("e_ini_target")) {
-    r.e_ini_target = *v;
+  if (!std::isnan(sum.e_ini_target)) {
+    r.e_ini_target = sum.e_ini_target;
   } else if (const auto* arr = look.config.at_path("preparation.void_ratios").as_array();
              arr && !arr->empty()) {
     r.e_ini_target = arr->back().value<double>().value_or(std::nan(""));
@@ -87,8 +88,8 @@ RunInfo load_run(const std::string& dir, const std::string& name) {
   const fs::path history = fs::path(dir) / "history.csv";
   if (fs::exists(history)) r.shear = select_rows(read_text_table(history.string()), "stage", "shear");
   // the void ratio reached before shearing: summary.json, else e of the first shear row
-  if (auto v = r.summary.number("e_before_shear")) {
-    r.e_before_shear = *v;
+  if (!std::isnan(sum.e_before_shear)) {
+    r.e_before_shear = sum.e_before_shear;
   } else if (!r.shear.rows.empty() && r.shear.has("e")) {
     r.e_before_shear = r.shear.numbers("e").front();
   }

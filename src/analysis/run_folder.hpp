@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/json_flat.hpp"
 #include "analysis/table.hpp"
+#include "io/run_summary.hpp"
 
 namespace granlab::analysis {
 
@@ -27,7 +27,7 @@ struct RunInfo {
   bool twisting = true;
   bool equal_stiffness = false;
   double sigma3_Pa = 0.0;     // confining stress [Pa]
-  FlatJson summary;           // everything in summary.json
+  io::RunSummary summary;     // everything in summary.json
   TextTable shear;            // history.csv rows with stage == shear (may be empty)
 
   // True for the paper's standard model: both resistances on, K_r and K_t of Table 1.

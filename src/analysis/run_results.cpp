@@ -11,8 +11,8 @@
 namespace granlab::analysis {
 
 namespace {
-double required(const RunInfo& run, const std::string& key) {
-  if (auto v = run.summary.number(key)) return *v;
+double required(const RunInfo& run, double value, const char* key) {
+  if (!std::isnan(value)) return value;
   throw Error(fmt::format("run {}: no shear rows in history.csv and no '{}' in summary.json",
                           run.name, key));
 }
@@ -30,9 +30,9 @@ RunStrength run_strength(const RunInfo& run) {
     s.from_history = true;
     return s;
   }
-  s.peak_phi_deg = required(run, "peak_phi_deg");
-  s.strain_at_peak = required(run, "strain_at_peak");
-  s.residual_phi_deg = required(run, "residual_phi_deg");
+  s.peak_phi_deg = required(run, run.summary.peak_phi_deg, "peak_phi_deg");
+  s.strain_at_peak = required(run, run.summary.strain_at_peak, "strain_at_peak");
+  s.residual_phi_deg = required(run, run.summary.residual_phi_deg, "residual_phi_deg");
   return s;
 }
 
@@ -50,10 +50,10 @@ RunCriticalState run_critical_state(const RunInfo& run) {
     c.from_history = true;
     return c;
   }
-  c.q_Pa = required(run, "q_cs");
-  c.p_Pa = required(run, "p_cs");
-  c.e = required(run, "e_cs");
-  c.CN = required(run, "CN_cs");
+  c.q_Pa = required(run, run.summary.q_cs, "q_cs");
+  c.p_Pa = required(run, run.summary.p_cs, "p_cs");
+  c.e = required(run, run.summary.e_cs, "e_cs");
+  c.CN = required(run, run.summary.CN_cs, "CN_cs");
   return c;
 }
 

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "io/json_writer.hpp"
+#include "io/text_file.hpp"
 
 namespace granlab::analysis {
 

@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
-#include "io/json_writer.hpp"
+#include "io/text_file.hpp"
 
 namespace granlab::io {
 

@@ -10,7 +10,8 @@
 #include <thread>
 
 #include "core/error.hpp"
-#include "io/json_writer.hpp"
+#include "io/run_summary.hpp"
+#include "io/text_file.hpp"
 #include "runs/worker_pool.hpp"
 
 namespace granlab::runs {
@@ -82,23 +83,23 @@ struct Task {
   std::string message;
 };
 
+// The columns of campaign.csv after the varied keys: values of each run's summary.json.
+const std::pair<const char*, double io::RunSummary::*> kCsvNumbers[] = {
+    {"peak_phi_deg", &io::RunSummary::peak_phi_deg},
+    {"residual_phi_deg", &io::RunSummary::residual_phi_deg},
+    {"q_cs", &io::RunSummary::q_cs},
+    {"p_cs", &io::RunSummary::p_cs},
+    {"e_cs", &io::RunSummary::e_cs},
+    {"CN_cs", &io::RunSummary::CN_cs},
+    {"wall_clock_s", &io::RunSummary::wall_clock_s},
+};
+
 bool prepared_ready(const fs::path& dir, const std::string& prep_text) {
   return fs::exists(dir / "prepared.state") && fs::exists(dir / "prepared.state.stage") &&
          fs::exists(dir / "summary.json") && read_text(dir / "preparation.txt") == prep_text;
 }
 
 }  // namespace
-
-double summary_number(const std::string& text, const std::string& key) {
-  // dump(2) writes top-level keys at an indent of two spaces, one per line.
-  const std::string tag = "\n  \"" + key + "\": ";
-  const auto at = text.find(tag);
-  if (at == std::string::npos) return std::nan("");
-  const char* p = text.c_str() + at + tag.size();
-  char* end = nullptr;
-  const double v = std::strtod(p, &end);
-  return end == p ? std::nan("") : v;
-}
 
 CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt) {
   const auto t0 = Clock::now();
@@ -208,17 +209,21 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   auto write_csv = [&] {
     std::string csv = "name,status";
     for (const auto& k : spec.varied_keys) csv.append(",").append(csv_field(k));
-    const std::vector<std::string> numbers{"peak_phi_deg", "residual_phi_deg", "q_cs", "p_cs",
-                                           "e_cs",         "CN_cs",            "wall_clock_s"};
-    for (const auto& n : numbers) csv.append(",").append(n);
+    for (const auto& [name, member] : kCsvNumbers) csv.append(",").append(name);
     csv += ",message\n";
     for (std::size_t k = 0; k < spec.runs.size(); ++k) {
       const auto& r = spec.runs[k];
       csv.append(csv_field(r.name)).append(",").append(status[k]);
       for (const auto& key : spec.varied_keys) csv.append(",").append(csv_field(resolved_value(r.lab, key)));
-      const std::string sum = status[k] == "done" ? read_text(out / "runs" / r.name / "summary.json") : "";
-      for (const auto& n : numbers) {
-        const double v = summary_number(sum, n);
+      io::RunSummary sum;  // all NaN: blank cells, also when summary.json cannot be read
+      if (status[k] == "done") {
+        try {
+          sum = io::read_run_summary((out / "runs" / r.name / "summary.json").string());
+        } catch (const Error&) {
+        }
+      }
+      for (const auto& [name, member] : kCsvNumbers) {
+        const double v = sum.*member;
         csv.append(",").append((std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string()));
       }
       const auto m = messages.find(r.name);

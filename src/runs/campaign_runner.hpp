@@ -36,7 +36,4 @@ struct CampaignResult {
 
 CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& options);
 
-// A top-level number of a summary.json written by `granlab run` (NaN when absent or null).
-double summary_number(const std::string& summary_json_text, const std::string& key);
-
 }  // namespace granlab::runs

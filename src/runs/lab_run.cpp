@@ -11,7 +11,8 @@
 
 #include "core/error.hpp"
 #include "io/history_csv.hpp"
-#include "io/json_writer.hpp"
+#include "io/run_summary.hpp"
+#include "io/text_file.hpp"
 #include "io/vtu_writer.hpp"
 #include "measurements/fabric.hpp"
 #include "measurements/measurement_sphere.hpp"
@@ -145,37 +146,112 @@ void write_snapshot(const fs::path& dir, int index, double strain, const engine:
   pvd.add(strain, "snapshots/" + box_name, 1);
 }
 
-// The identification of a run (also in summary.json), for campaigns and figures.
-void describe(io::JsonObject& sum, const LabConfig& cfg) {
-  sum.set("title", cfg.title);
-  sum.set("test", cfg.shear.test);
-  sum.set("sample", cfg.preparation.sample);
-  sum.set("e_ini_target", cfg.preparation.void_ratios.back());
-  sum.set("beta", cfg.model.beta);
-  sum.set("zeta_c", cfg.model.zeta_c);
-  sum.set("mu", cfg.model.mu);
-  sum.set("rolling", cfg.model.rolling);
-  sum.set("twisting", cfg.model.twisting);
-  sum.set("equal_stiffness", cfg.model.equal_stiffness);
-  sum.set("sigma3", cfg.isotropic.sigma3);
-  sum.set("strain_rate", cfg.shear.strain_rate);
-  sum.set("seed", static_cast<long>(cfg.seed));
+// The identification of a run (the start of summary.json), for campaigns and figures.
+io::RunSummary describe(const LabConfig& cfg) {
+  io::RunSummary s;
+  s.title = cfg.title;
+  s.test = cfg.shear.test;
+  s.sample = cfg.preparation.sample;
+  s.e_ini_target = cfg.preparation.void_ratios.back();
+  s.beta = cfg.model.beta;
+  s.zeta_c = cfg.model.zeta_c;
+  s.mu = cfg.model.mu;
+  s.rolling = cfg.model.rolling;
+  s.twisting = cfg.model.twisting;
+  s.equal_stiffness = cfg.model.equal_stiffness;
+  s.sigma3 = cfg.isotropic.sigma3;
+  s.strain_rate = cfg.shear.strain_rate;
+  s.seed = cfg.seed;
+  return s;
 }
 
-io::JsonObject stage_json(const StageReport& r);
+io::StageSummary stage_summary(const StageReport& r) {
+  io::StageSummary o;
+  o.name = r.name;
+  o.steps = r.steps;
+  o.wall_clock_s = r.wall_seconds;
+  o.converged = r.converged;
+  if (!r.ended.empty()) o.ended = r.ended;
+  if (!r.criteria.empty()) o.criteria = r.criteria;
+  if (!r.compaction_ended.empty()) {
+    o.compaction_steps = r.compaction_steps;
+    o.compaction_ended = r.compaction_ended;
+  }
+  o.detail = r.detail;
+  return o;
+}
+
+std::vector<io::StageSummary> stage_summaries(const std::vector<StageReport>& reports) {
+  std::vector<io::StageSummary> out;
+  for (const auto& r : reports) out.push_back(stage_summary(r));
+  return out;
+}
+
+io::UniformitySummary uniformity_summary(const measurements::UniformityCheck& u) {
+  io::UniformitySummary o;
+  o.radius_m = u.radius_m;
+  o.void_ratios = u.void_ratios;
+  o.mean_void_ratio = u.mean_void_ratio;
+  o.max_relative_deviation = u.max_relative_deviation;
+  o.pass = u.pass;
+  return o;
+}
+
+// The results of shearing (docs/outputs.md, "summary.json"), from the shear rows and the state
+// measured just before shearing.
+void add_shear_results(io::RunSummary& sum, const ShearSeries& shear,
+                       const SampleState& before_shear, double e_target) {
+  sum.e_before_shear = before_shear.void_ratio;
+  sum.e_before_shear_deviation = before_shear.void_ratio - e_target;
+  sum.p_before_shear = before_shear.stress.p;
+  const auto st = measurements::strength(shear.eps_1, shear.phi);
+  sum.peak_phi_deg = st.peak_phi_deg;
+  sum.strain_at_peak = st.strain_at_peak;
+  sum.residual_phi_deg = st.residual_phi_deg;
+  double q_max = 0.0;
+  for (double v : shear.q) q_max = std::max(q_max, v);
+  sum.q_peak = q_max;
+  sum.q_cs = measurements::final_window_mean(shear.eps_1, shear.q);
+  sum.p_cs = measurements::final_window_mean(shear.eps_1, shear.p);
+  sum.e_cs = measurements::final_window_mean(shear.eps_1, shear.e);
+  sum.CN_cs = measurements::final_window_mean(shear.eps_1, shear.cn);
+  const SampleState& L = shear.last;
+  const double W = L.W;
+  auto share = [&](double x) { return W != 0.0 ? x / W : std::nan(""); };
+  sum.share_D_s = share(L.D_s);
+  sum.share_D_r = share(L.D_r);
+  sum.share_D_t = share(L.D_t);
+  sum.share_D_damp = share(L.D_damp);
+  sum.share_D_visc = share(L.D_visc);
+  sum.share_elastic = share(L.E_n + L.E_s + L.E_r + L.E_t - (before_shear.E_n +
+                            before_shear.E_s + before_shear.E_r + before_shear.E_t));
+  auto max_of = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v)
+      if (std::isfinite(x)) m = std::max(m, x);
+    return m;
+  };
+  double i_min = INFINITY, i_max = 0.0;
+  for (double x : shear.inertial)
+    if (std::isfinite(x)) {
+      i_min = std::min(i_min, x);
+      i_max = std::max(i_max, x);
+    }
+  sum.max_balance_error = max_of(shear.balance);
+  sum.max_servo_error = max_of(shear.servo);
+  sum.inertial_number_min = i_min;
+  sum.inertial_number_max = i_max;
+}
 
 // summary.json of a run stopped after preparation or isotropic compression.
 void write_stage_summary(const fs::path& dir, const LabConfig& cfg, const LabSession& s) {
-  io::JsonObject sum;
-  describe(sum, cfg);
-  sum.set("stopped_after", s.reports.empty() ? std::string("") : s.reports.back().name);
-  sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
-  sum.set("steps", static_cast<long>(s.sim().step_count()));
-  io::JsonObject stages;
-  for (const auto& r : s.reports) stages.set(r.name, stage_json(r));
-  sum.set("stages", stages);
-  sum.set("warnings", static_cast<long>(s.warnings.size()));
-  io::write_text_file_atomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+  io::RunSummary sum = describe(cfg);
+  sum.stopped_after = s.reports.empty() ? std::string("") : s.reports.back().name;
+  sum.n_particles = static_cast<std::int64_t>(s.sim().particles().size());
+  sum.steps = s.sim().step_count();
+  sum.stages = stage_summaries(s.reports);
+  sum.warnings = static_cast<std::int64_t>(s.warnings.size());
+  io::write_run_summary((dir / "summary.json").string(), sum);
 }
 
 void prepare_folder(const RunOptions& o) {
@@ -188,21 +264,6 @@ void prepare_folder(const RunOptions& o) {
                             "or pass --force to overwrite it",
                             o.out_dir));
   fs::create_directories(d / "snapshots");
-}
-
-io::JsonObject stage_json(const StageReport& r) {
-  io::JsonObject o;
-  o.set("steps", static_cast<long>(r.steps));
-  o.set("wall_clock_s", r.wall_seconds);
-  o.set("converged", r.converged);
-  if (!r.ended.empty()) o.set("ended", r.ended);
-  if (!r.criteria.empty()) o.set("criteria", r.criteria);
-  if (!r.compaction_ended.empty()) {
-    o.set("compaction_steps", static_cast<long>(r.compaction_steps));
-    o.set("compaction_ended", r.compaction_ended);
-  }
-  o.set("detail", r.detail);
-  return o;
 }
 
 }  // namespace
@@ -336,66 +397,16 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   fabric.close();
 
   // summary.json (docs/outputs.md)
-  io::JsonObject sum;
-  describe(sum, cfg);
-  sum.set("n_particles", static_cast<long>(s.sim().particles().size()));
-  sum.set("e_before_shear", before_shear.void_ratio);
-  sum.set("e_before_shear_deviation", before_shear.void_ratio - e_target);
-  sum.set("p_before_shear", before_shear.stress.p);
-  const auto st = measurements::strength(shear.eps_1, shear.phi);
-  sum.set("peak_phi_deg", st.peak_phi_deg);
-  sum.set("strain_at_peak", st.strain_at_peak);
-  sum.set("residual_phi_deg", st.residual_phi_deg);
-  double q_max = 0.0;
-  for (double v : shear.q) q_max = std::max(q_max, v);
-  sum.set("q_peak", q_max);
-  sum.set("q_cs", measurements::final_window_mean(shear.eps_1, shear.q));
-  sum.set("p_cs", measurements::final_window_mean(shear.eps_1, shear.p));
-  sum.set("e_cs", measurements::final_window_mean(shear.eps_1, shear.e));
-  sum.set("CN_cs", measurements::final_window_mean(shear.eps_1, shear.cn));
-  const SampleState& L = shear.last;
-  const double W = L.W;
-  auto share = [&](double x) { return W != 0.0 ? x / W : std::nan(""); };
-  sum.set("share_D_s", share(L.D_s));
-  sum.set("share_D_r", share(L.D_r));
-  sum.set("share_D_t", share(L.D_t));
-  sum.set("share_D_damp", share(L.D_damp));
-  sum.set("share_D_visc", share(L.D_visc));
-  sum.set("share_elastic", share(L.E_n + L.E_s + L.E_r + L.E_t - (before_shear.E_n +
-                                 before_shear.E_s + before_shear.E_r + before_shear.E_t)));
-  auto max_of = [](const std::vector<double>& v) {
-    double m = 0.0;
-    for (double x : v)
-      if (std::isfinite(x)) m = std::max(m, x);
-    return m;
-  };
-  double i_min = INFINITY, i_max = 0.0;
-  for (double x : shear.inertial)
-    if (std::isfinite(x)) {
-      i_min = std::min(i_min, x);
-      i_max = std::max(i_max, x);
-    }
-  sum.set("max_balance_error", max_of(shear.balance));
-  sum.set("max_servo_error", max_of(shear.servo));
-  sum.set("inertial_number_min", i_min);
-  sum.set("inertial_number_max", i_max);
-  sum.set("wall_clock_s",
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  sum.set("steps", static_cast<long>(s.sim().step_count()));
-  io::JsonObject stages;
-  for (const auto& r : s.reports) stages.set(r.name, stage_json(r));
-  sum.set("stages", stages);
-  if (have_uniformity) {
-    io::JsonObject u;
-    u.set("radius_m", uniformity.radius_m);
-    u.set("void_ratios", uniformity.void_ratios);
-    u.set("mean_void_ratio", uniformity.mean_void_ratio);
-    u.set("max_relative_deviation", uniformity.max_relative_deviation);
-    u.set("pass", uniformity.pass);
-    sum.set("uniformity", u);
-  }
-  sum.set("warnings", static_cast<long>(s.warnings.size()));
-  io::write_text_file_atomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+  io::RunSummary sum = describe(cfg);
+  sum.n_particles = static_cast<std::int64_t>(s.sim().particles().size());
+  add_shear_results(sum, shear, before_shear, e_target);
+  sum.wall_clock_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.steps = s.sim().step_count();
+  sum.stages = stage_summaries(s.reports);
+  if (have_uniformity) sum.uniformity = uniformity_summary(uniformity);
+  sum.warnings = static_cast<std::int64_t>(s.warnings.size());
+  io::write_run_summary((dir / "summary.json").string(), sum);
   if (!s.warnings.empty()) {
     std::string text;
     for (const auto& w : s.warnings) text += w + "\n";

@@ -6,33 +6,48 @@
 #include "analysis/energy_partition.hpp"
 #include "analysis/fabric_rows.hpp"
 #include "analysis/figure_select.hpp"
-#include "analysis/json_flat.hpp"
 #include "analysis/particles.hpp"
+#include "analysis/run_folder.hpp"
 #include "analysis/run_results.hpp"
 #include "analysis/trends.hpp"
 #include "core/error.hpp"
+#include "support/run_granlab.hpp"
 
 using namespace granlab;
 using namespace granlab::analysis;
 
-TEST(FlatJson, NestedObjectsArraysAndNull) {
-  const auto j = parse_flat_json(
-      R"({"test": "psc", "beta": 0.2, "n": 300, "rolling": false, "q": null,
-          "stages": {"shear": {"steps": 12, "detail": "a \"b\""}}, "v": [1.5, -2e3],
-          "w": [], "x": [{"k": 1}]})");
-  EXPECT_EQ(j.string("test").value(), "psc");
-  EXPECT_DOUBLE_EQ(j.number("beta").value(), 0.2);
-  EXPECT_DOUBLE_EQ(j.number("n").value(), 300.0);
-  EXPECT_FALSE(j.boolean("rolling").value());
-  EXPECT_FALSE(j.number("q").has_value());
-  EXPECT_DOUBLE_EQ(j.number("stages.shear.steps").value(), 12.0);
-  EXPECT_EQ(j.string("stages.shear.detail").value(), "a \"b\"");
-  ASSERT_EQ(j.arrays.at("v").size(), 2u);
-  EXPECT_DOUBLE_EQ(j.arrays.at("v")[1], -2000.0);
-  EXPECT_TRUE(j.arrays.at("w").empty());
-  EXPECT_DOUBLE_EQ(j.number("x.0.k").value(), 1.0);
-  EXPECT_THROW(parse_flat_json(R"({"a": 1,})"), Error);
-  EXPECT_THROW(parse_flat_json(R"([1])"), Error);
+// summary.json first, config.resolved.toml for what an older summary does not hold; a
+// malformed summary is an error naming the file.
+TEST(RunFolder, IdentityFromTheSummaryThenTheResolvedConfig) {
+  const auto dir = granlab::testing::scratch_dir("analysis_run_folder");
+  granlab::testing::write_file(
+      dir / "summary.json",
+      R"({"test": "psc", "beta": 0.2, "n": 300, "rolling": false, "q_cs": null,
+          "stages": {"shear": {"steps": 12, "detail": "a \"b\""}}, "x": [{"k": 1}]})");
+  granlab::testing::write_file(dir / "config.resolved.toml",
+                               "[model]\nbeta = 0.5\nzeta_c = 1.3\n[isotropic]\nsigma3 = 5e4\n"
+                               "[preparation]\nsample = \"loose\"\nvoid_ratios = [0.7, 0.66]\n");
+  const RunInfo r = load_run(dir.string(), "a");
+  EXPECT_EQ(r.test, "psc");
+  EXPECT_DOUBLE_EQ(r.beta, 0.2);  // the summary wins
+  EXPECT_DOUBLE_EQ(r.zeta_c, 1.3);
+  EXPECT_FALSE(r.rolling);
+  EXPECT_TRUE(r.twisting);
+  EXPECT_EQ(r.sample, "loose");
+  EXPECT_DOUBLE_EQ(r.sigma3_Pa, 5e4);
+  EXPECT_DOUBLE_EQ(r.e_ini_target, 0.66);
+  EXPECT_TRUE(std::isnan(r.summary.q_cs));
+  ASSERT_EQ(r.summary.stages.size(), 1u);
+  EXPECT_EQ(r.summary.stages[0].steps, 12);
+  EXPECT_EQ(r.summary.stages[0].detail, "a \"b\"");
+  granlab::testing::write_file(dir / "summary.json", R"({"a": 1,})");
+  try {
+    load_run(dir.string(), "a");
+    ADD_FAILURE() << "expected granlab::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "summary.json").string()), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(CriticalStateGroups, ExactLinesPerBetaAndTest) {

@@ -32,6 +32,7 @@ const std::vector<External>& externals() {
       {std::regex(R"(#\s*include\s*<fmt/)"), "fmt::fmt"},
       {std::regex(R"(#\s*include\s*<toml\+\+/)"), "PkgConfig::TOMLPP"},
       {std::regex(R"(#\s*include\s*<CLI/)"), "CLI11::CLI11"},
+      {std::regex(R"(#\s*include\s*<nlohmann/)"), "nlohmann_json::nlohmann_json"},
   };
   return list;
 }

@@ -2,6 +2,7 @@
 // PSC boundary conditions, energy balance, restart from a saved state, run-folder outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/run_summary.hpp"
 #include "lab/lab_config.hpp"
 #include "runs/lab_run.hpp"
 #include "support/run_granlab.hpp"
@@ -69,18 +71,6 @@ History read_history(const fs::path& file) {
   return h;
 }
 
-// The number after "key": in summary.json (NaN if absent or null).
-double summary_number(const std::string& json, const std::string& key) {
-  const std::string tag = "\"" + key + "\": ";
-  const auto at = json.find(tag);
-  if (at == std::string::npos) return std::nan("");
-  try {
-    return std::stod(json.substr(at + tag.size()));
-  } catch (const std::exception&) {
-    return std::nan("");
-  }
-}
-
 // One preparation serves every check: ctest runs each TEST in its own process, so the checks
 // of the one run are sections of one test (a per-process fixture would prepare it 7 times).
 void check_run_folder(const fs::path& dir) {
@@ -97,25 +87,26 @@ void check_run_folder(const fs::path& dir) {
                           "share_D_visc", "share_elastic", "max_balance_error", "max_servo_error",
                           "inertial_number_min", "inertial_number_max", "wall_clock_s", "steps"})
     EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  const io::RunSummary sum = io::read_run_summary((dir / "summary.json").string());
   // every stage says why it ended and by which criteria
   for (const char* stage : {"layer1", "layer2", "layer3", "vertical", "isotropic", "shear"}) {
-    const auto at = summary.find(std::string("\"") + stage + "\": {");
-    ASSERT_NE(at, std::string::npos) << stage;
-    const std::string block = summary.substr(at, summary.find('}', at) - at);
-    EXPECT_NE(block.find("\"ended\": "), std::string::npos) << stage << block;
-    EXPECT_NE(block.find("\"criteria\": "), std::string::npos) << stage << block;
-    EXPECT_EQ(block.find("\"ended\": \"step limit\""), std::string::npos) << stage << block;
+    const auto at = std::find_if(sum.stages.begin(), sum.stages.end(),
+                                 [&](const io::StageSummary& s) { return s.name == stage; });
+    ASSERT_NE(at, sum.stages.end()) << stage;
+    EXPECT_TRUE(at->ended.has_value()) << stage;
+    EXPECT_TRUE(at->criteria.has_value()) << stage;
+    EXPECT_NE(at->ended.value_or(""), "step limit") << stage;
     if (std::string(stage).rfind("layer", 0) == 0) {
-      EXPECT_NE(block.find("\"compaction_ended\": \"target\""), std::string::npos) << block;
+      EXPECT_EQ(at->compaction_ended.value_or(""), "target") << stage;
     }
   }
   // the resolved config reads back as a config
   EXPECT_NO_THROW(read_lab_config_file((dir / "config.resolved.toml").string()));
   // the void ratio before shearing beside its target; the warning exactly when off by > 0.01
-  const double e0 = summary_number(summary, "e_before_shear");
-  const double target = summary_number(summary, "e_ini_target");
+  const double e0 = sum.e_before_shear;
+  const double target = sum.e_ini_target;
   EXPECT_DOUBLE_EQ(target, 0.9);  // the last layer of the tiny lab
-  EXPECT_NEAR(summary_number(summary, "e_before_shear_deviation"), e0 - target, 1e-12);
+  EXPECT_NEAR(sum.e_before_shear_deviation, e0 - target, 1e-12);
   const std::string warnings =
       fs::exists(dir / "warnings.txt") ? granlab::testing::read_file(dir / "warnings.txt") : "";
   EXPECT_EQ(warnings.find("void ratio before shearing") != std::string::npos,

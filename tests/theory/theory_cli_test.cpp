@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 
@@ -34,17 +35,6 @@ CommandResult run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-// The number after "key": in a one-line JSON object; NaN when absent.
-double json_number(const std::string& json, const std::string& key) {
-  const std::string tag = "\"" + key + "\":";
-  const std::size_t at = json.find(tag);
-  if (at == std::string::npos) return std::nan("");
-  const char* begin = json.c_str() + at + tag.size();
-  char* end = nullptr;
-  const double value = std::strtod(begin, &end);
-  return end == begin ? std::nan("") : value;
-}
-
 TEST(TheoryCli, JsonMatchesTheLibrary) {
   for (const auto& [args, upper] :
        {std::pair<std::string, double>{"theory --json", 5.0}, {"theory --json --upper 7.5", 7.5}}) {
@@ -52,9 +42,10 @@ TEST(TheoryCli, JsonMatchesTheLibrary) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     ASSERT_EQ(r.output.find('\n'), r.output.size() - 1) << "exactly one line: " << r.output;
     EXPECT_EQ(r.output.front(), '{');
-    EXPECT_EQ(json_number(r.output, "upper"), upper);
-    EXPECT_DOUBLE_EQ(json_number(r.output, "rolling_plateau"), rolling_plateau(upper));
-    EXPECT_DOUBLE_EQ(json_number(r.output, "twisting_plateau"), twisting_plateau(upper));
+    const auto j = nlohmann::json::parse(r.output);  // one JSON object
+    EXPECT_EQ(j.at("upper").get<double>(), upper);
+    EXPECT_DOUBLE_EQ(j.at("rolling_plateau").get<double>(), rolling_plateau(upper));
+    EXPECT_DOUBLE_EQ(j.at("twisting_plateau").get<double>(), twisting_plateau(upper));
   }
 }
 
