@@ -46,6 +46,33 @@ struct Cell {
   Cell(std::string v) : value(std::move(v)) {}
 };
 
+// A column described once: its name, unit and kind, and how a row of type Row gives its value.
+// A table of these makes both the header (columns_of) and every row (cells_of), so a name and
+// its value cannot be matched by position in two separate lists.
+template <class Row>
+struct ColumnOf {
+  const char* name;
+  const char* unit;  // as the docs write it ("–": dimensionless)
+  ColumnKind kind;
+  Cell (*value)(const Row&);
+};
+
+template <class Row>
+std::vector<Column> columns_of(std::span<const ColumnOf<Row>> table) {
+  std::vector<Column> out;
+  out.reserve(table.size());
+  for (const auto& c : table) out.emplace_back(c.name, c.kind);
+  return out;
+}
+
+template <class Row>
+std::vector<Cell> cells_of(std::span<const ColumnOf<Row>> table, const Row& row) {
+  std::vector<Cell> out;
+  out.reserve(table.size());
+  for (const auto& c : table) out.push_back(c.value(row));
+  return out;
+}
+
 class HistoryWriter {
  public:
   // Create `path` and write the header. Column names must be non-empty, unique, without

@@ -18,6 +18,7 @@
 #include "measurements/measurement_sphere.hpp"
 #include "measurements/strength.hpp"
 #include "measurements/void_ratio.hpp"
+#include "runs/history_columns.hpp"
 #include "runs/progress.hpp"
 #include "lab/psd.hpp"
 #include "lab/stages.hpp"
@@ -30,15 +31,6 @@ namespace fs = std::filesystem;
 using io::ColumnKind;
 
 namespace {
-
-std::vector<io::Column> history_columns() {
-  return {{"step", ColumnKind::integer}, "time", {"stage", ColumnKind::text}, "eps_1", "eps_2",
-          "eps_3", "eps_v", "sigma_1", "sigma_2", "sigma_3", "q", "p", "stress_ratio",
-          "phi_m_deg", "e", "CN", {"n_contacts", ColumnKind::integer}, "frac_sliding",
-          "frac_rolling", "frac_twisting", "E_n", "E_s", "E_r", "E_t", "E_k", "D_s", "D_r",
-          "D_t", "D_damp", "D_visc", "W", "balance_error", "unbalanced_ratio",
-          "inertial_number", "servo_error"};
-}
 
 std::vector<io::Column> fabric_columns() {
   std::vector<io::Column> c{{"step", ColumnKind::integer}, "eps_1", {"plane", ColumnKind::text},
@@ -303,7 +295,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
                            "the value in force)\n" +
                            std::string(opt.from_state.empty() ? "" : "started from " + opt.from_state)));
 
-  io::HistoryWriter history((dir / "history.csv").string(), history_columns(), opt.force);
+  io::HistoryWriter history((dir / "history.csv").string(), history_header(), opt.force);
   io::HistoryWriter fabric((dir / "fabric.csv").string(), fabric_columns(), opt.force);
   ProgressLine progress(stderr, cfg.output.progress_seconds);
   LabSession s(cfg);
@@ -315,12 +307,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   s.on_row = [&](const std::string& stage, const SampleState& st) {
     const auto& e = st.strain;
     const auto& q = st.stress;
-    history.row({st.step, st.time_s, stage, e.eps_1, e.eps_2, e.eps_3, e.eps_v, q.sigma_1,
-                 q.sigma_2, q.sigma_3, q.q, q.p, q.sin_phi_m, q.phi_m_deg, st.void_ratio,
-                 st.coordination.mechanical, static_cast<long>(st.coordination.contacts),
-                 st.limits.sliding, st.limits.rolling, st.limits.twisting, st.E_n, st.E_s,
-                 st.E_r, st.E_t, st.E_k, st.D_s, st.D_r, st.D_t, st.D_damp, st.D_visc, st.W,
-                 st.balance_error, st.unbalanced_ratio, st.inertial_number, st.servo_error});
+    history.row(history_cells(stage, st));
     if (stage == "shear") {
       if (shear_start.empty())  // displacements of the snapshots are counted from here
         for (std::size_t k = 0; k < s.sim().particles().size(); ++k)
