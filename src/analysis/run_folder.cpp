@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "io/stage_names.hpp"
 #include "measurements/void_ratio.hpp"
 
 namespace fs = std::filesystem;
@@ -86,7 +87,8 @@ RunInfo load_run(const std::string& dir, const std::string& name) {
     r.e_ini_target = arr->back().value<double>().value_or(std::nan(""));
   }
   const fs::path history = fs::path(dir) / "history.csv";
-  if (fs::exists(history)) r.shear = select_rows(read_text_table(history.string()), "stage", "shear");
+  if (fs::exists(history))
+    r.shear = select_rows(read_text_table(history.string()), "stage", io::stage_names::shear);
   // the void ratio reached before shearing: summary.json, else e of the first shear row
   if (!std::isnan(sum.e_before_shear)) {
     r.e_before_shear = sum.e_before_shear;

@@ -12,6 +12,7 @@
 #include "cli/omp_wait.hpp"
 #include "cli/python_script.hpp"
 #include "core/error.hpp"
+#include "io/stage_names.hpp"
 #include "lab/lab_config.hpp"
 #include "runs/lab_run.hpp"
 
@@ -33,7 +34,7 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_flag("--force", a->force, "write into a folder that already holds a run");
   cmd->add_option("--stop-after", a->stop_after,
                   "stop once the prepared or isotropic state is saved")
-      ->check(CLI::IsMember({"prepared", "isotropic"}));
+      ->check(CLI::IsMember({io::stage_names::prepared, io::stage_names::isotropic}));
   cmd->add_flag("--no-figures", a->no_figures, "do not draw the PNG plots");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: engine.threads of the config)")

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <fmt/format.h>
 
+#include "io/stage_names.hpp"
 #include "lab/stages.hpp"
 
 namespace granlab::lab {
@@ -27,7 +28,7 @@ void vertical_stage(LabSession& s) {
   eq.motion = c.preparation.equilibrium_motion;
   eq.stress_tolerance = c.isotropic.stress_tolerance;
   eq.max_steps = c.preparation.equilibrium_max_steps;
-  StageReport r = equilibrate(s, "vertical", eq);
+  StageReport r = equilibrate(s, io::stage_names::vertical, eq);
   sim.set_affine_axis(-1);
   r.steps = s.sim().step_count() - step0;
   r.detail = fmt::format("sigma_zz = {:.1f} Pa (target {:.1f}); {}",
@@ -35,7 +36,7 @@ void vertical_stage(LabSession& s) {
                          r.detail);
   s.reports.push_back(r);
   s.sim().set_wall_fixed(WallId::z_hi);
-  s.emit_row("vertical");
+  s.emit_row(io::stage_names::vertical);
 }
 
 void assign_test_model(LabSession& s) {
@@ -44,7 +45,7 @@ void assign_test_model(LabSession& s) {
   s.sim().set_local_damping(s.config().engine.local_damping);
   s.sim().set_fire(engine::FireSettings{});
   StageReport r;
-  r.name = "alternation";
+  r.name = io::stage_names::alternation;
   r.ended = "at once";
   r.detail = fmt::format("beta = {:g}, mu = {:g} assigned to all contacts", s.config().model.beta,
                          s.config().model.mu);
@@ -62,10 +63,10 @@ void isotropic_stage(LabSession& s) {
   eq.motion = c.isotropic.equilibrium_motion;
   eq.stress_tolerance = c.isotropic.stress_tolerance;
   eq.max_steps = c.isotropic.max_steps;
-  StageReport r = equilibrate(s, "isotropic", eq);
+  StageReport r = equilibrate(s, io::stage_names::isotropic, eq);
   r.steps = s.sim().step_count() - step0;
   s.reports.push_back(r);
-  s.emit_row("isotropic");
+  s.emit_row(io::stage_names::isotropic);
 }
 
 }  // namespace granlab::lab

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "io/stage_names.hpp"
 #include "measurements/void_ratio.hpp"
 #include "lab/stages.hpp"
 
@@ -56,11 +57,11 @@ void shear_stage(LabSession& s) {
   bool warned_inertia = false;
   auto at = [&](std::int64_t k) {
     const double strain = static_cast<double>(k) * strain_per_step;
-    SampleState st = s.emit_row("shear");
+    SampleState st = s.emit_row(io::stage_names::shear);
     for (std::int64_t q : snaps)
       if (q == k && s.on_snapshot) s.on_snapshot(strain, sim);
     if (s.on_progress)
-      s.on_progress("shear", static_cast<double>(k) / static_cast<double>(total),
+      s.on_progress(io::stage_names::shear, static_cast<double>(k) / static_cast<double>(total),
                     fmt::format("eps_1 {:.2f} %, q {:.1f} kPa, e {:.4f}", 100 * st.strain.eps_1,
                                 st.stress.q / 1e3, st.void_ratio));
     if (std::isfinite(st.inertial_number) && st.inertial_number > 1e-3 && !warned_inertia) {
@@ -87,7 +88,7 @@ void shear_stage(LabSession& s) {
   }
   for (int w = 0; w < walls::kWallCount; ++w) sim.set_wall_fixed(static_cast<WallId>(w));
   StageReport r;
-  r.name = "shear";
+  r.name = io::stage_names::shear;
   r.steps = sim.step_count() - step0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.ended = "final strain";

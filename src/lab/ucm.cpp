@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/stage_names.hpp"
 #include "lab/placement.hpp"
 #include "lab/psd.hpp"
 #include "lab/stages.hpp"
@@ -96,7 +97,7 @@ void prepare_ucm(LabSession& s) {
   for (std::size_t k = 0; k < layers; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t step0 = s.has_simulation() ? s.sim().step_count() : 0;
-    const std::string stage = fmt::format("layer{}", k + 1);
+    const std::string stage = io::stage_names::layer(k + 1);
     // Layer k: N/layers spheres; the first layers take the remainder.
     const std::size_t count = N / layers + (k < N % layers ? 1 : 0);
     const std::vector<double> layer_r(radii.begin() + static_cast<std::ptrdiff_t>(first),

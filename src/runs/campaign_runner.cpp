@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "io/run_summary.hpp"
+#include "io/stage_names.hpp"
 #include "io/text_file.hpp"
 #include "runs/worker_pool.hpp"
 
@@ -161,7 +162,7 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
           p.config_text = r.config_text;
           p.prep_text = r.prep_text;
           p.args = {"run", (pdir / "config.toml").string(), "--out", pdir.string(),
-                    "--stop-after", "prepared", "--quiet", "--no-figures", "--threads", threads};
+                    "--stop-after", io::stage_names::prepared, "--quiet", "--no-figures", "--threads", threads};
           it = prep_task.emplace(r.prep_key, static_cast<int>(tasks.size())).first;
           tasks.push_back(std::move(p));
         }

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include "core/error.hpp"
+#include "io/stage_names.hpp"
 #include "runs/lab_run.hpp"
 #include "lab/stages.hpp"
 
@@ -12,7 +13,7 @@ namespace granlab::runs {
 using namespace granlab::lab;  // the lab's configs, sessions and stages
 
 LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std::int64_t steps) {
-  if (saved_state_stage(state) != "isotropic")
+  if (saved_state_stage(state) != io::stage_names::isotropic)
     throw Error("bench --lab: " + state + " is not an isotropic.state (the benchmark shears a "
                 "sample ready to shear)");
   if (steps < 1) throw Error("bench --lab: --steps must be at least 1");

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "io/history_csv.hpp"
 #include "io/run_summary.hpp"
+#include "io/stage_names.hpp"
 #include "io/text_file.hpp"
 #include "io/vtu_writer.hpp"
 #include "measurements/fabric.hpp"
@@ -263,10 +264,11 @@ void prepare_folder(const RunOptions& o) {
 std::string saved_state_stage(const std::string& state_file) {
   std::ifstream in(state_file + ".stage");
   std::string stage;
-  if (!(in >> stage) || (stage != "prepared" && stage != "isotropic"))
+  if (!(in >> stage) || (stage != io::stage_names::prepared && stage != io::stage_names::isotropic))
     throw Error(fmt::format("{}: not a saved lab state ({}.stage is missing or names no stage "
-                            "'prepared' or 'isotropic')",
-                            state_file, state_file));
+                            "'{}' or '{}')",
+                            state_file, state_file, io::stage_names::prepared,
+                            io::stage_names::isotropic));
   return stage;
 }
 
@@ -308,7 +310,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
     const auto& e = st.strain;
     const auto& q = st.stress;
     history.row(history_cells(stage, st));
-    if (stage == "shear") {
+    if (stage == io::stage_names::shear) {
       if (shear_start.empty())  // displacements of the snapshots are counted from here
         for (std::size_t k = 0; k < s.sim().particles().size(); ++k)
           shear_start[s.sim().particles().id[k]] = s.sim().particles().x[k];
@@ -344,8 +346,8 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
     prepare_ucm(s);
     write_psd(dir / "psd.csv", s.sim(), cfg.assembly.psd);
     vertical_stage(s);
-    save_state(s.sim(), dir / "prepared.state", "prepared");
-    if (opt.stop_after == "prepared") {
+    save_state(s.sim(), dir / "prepared.state", io::stage_names::prepared);
+    if (opt.stop_after == io::stage_names::prepared) {
       progress.finish();
       write_stage_summary(dir, cfg, s);
       return;
@@ -353,15 +355,15 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   } else {
     s.set_simulation(engine::Simulation::restore(opt.from_state));
     StageReport restored;
-    restored.name = "restored";
+    restored.name = io::stage_names::restored;
     restored.ended = "at once";
     restored.detail = "from " + opt.from_state;
     s.reports.push_back(restored);
   }
-  if (start_stage != "isotropic") {
+  if (start_stage != io::stage_names::isotropic) {
     assign_test_model(s);
     isotropic_stage(s);
-    save_state(s.sim(), dir / "isotropic.state", "isotropic");
+    save_state(s.sim(), dir / "isotropic.state", io::stage_names::isotropic);
     const auto& P = s.sim().particles();
     uniformity = measurements::uniformity_check(wall_box(s.sim()), P.x, P.radius);
     have_uniformity = true;
@@ -369,7 +371,7 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
       s.warn(fmt::format("uniformity check: void ratios of the {} measurement spheres deviate "
                          "up to {:.1f} % from their mean (allowed 10 %)",
                          uniformity.void_ratios.size(), 100 * uniformity.max_relative_deviation));
-    if (opt.stop_after == "isotropic") {
+    if (opt.stop_after == io::stage_names::isotropic) {
       progress.finish();
       write_stage_summary(dir, cfg, s);
       return;
