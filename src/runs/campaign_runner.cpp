@@ -67,6 +67,17 @@ std::string resolved_value(const LabConfig& cfg, const std::string& dotted) {
   return "";
 }
 
+// The columns of campaign.csv after the varied keys: values of each run's summary.json.
+const std::pair<const char*, double io::RunSummary::*> kCsvNumbers[] = {
+    {"peak_phi_deg", &io::RunSummary::peak_phi_deg},
+    {"residual_phi_deg", &io::RunSummary::residual_phi_deg},
+    {"q_cs", &io::RunSummary::q_cs},
+    {"p_cs", &io::RunSummary::p_cs},
+    {"e_cs", &io::RunSummary::e_cs},
+    {"CN_cs", &io::RunSummary::CN_cs},
+    {"wall_clock_s", &io::RunSummary::wall_clock_s},
+};
+
 // One worker process: a preparation or a run.
 struct Task {
   bool is_prep = false;
@@ -84,280 +95,355 @@ struct Task {
   std::string message;
 };
 
-// The columns of campaign.csv after the varied keys: values of each run's summary.json.
-const std::pair<const char*, double io::RunSummary::*> kCsvNumbers[] = {
-    {"peak_phi_deg", &io::RunSummary::peak_phi_deg},
-    {"residual_phi_deg", &io::RunSummary::residual_phi_deg},
-    {"q_cs", &io::RunSummary::q_cs},
-    {"p_cs", &io::RunSummary::p_cs},
-    {"e_cs", &io::RunSummary::e_cs},
-    {"CN_cs", &io::RunSummary::CN_cs},
-    {"wall_clock_s", &io::RunSummary::wall_clock_s},
-};
-
 bool prepared_ready(const fs::path& dir, const std::string& prep_text) {
   return fs::exists(dir / "prepared.state") && fs::exists(dir / "prepared.state.stage") &&
          fs::exists(dir / "summary.json") && read_text(dir / "preparation.txt") == prep_text;
 }
 
-}  // namespace
+// One campaign in this session: the plan (which runs and preparations are to be made), then
+// the workers, up to `jobs` at once, with campaign.log, campaign.csv and progress lines.
+class Campaign {
+ public:
+  Campaign(const CampaignSpec& spec, const CampaignOptions& opt)
+      : spec_(spec),
+        opt_(opt),
+        t0_(Clock::now()),
+        out_(opt.out_dir),
+        jobs_(opt.jobs > 0 ? opt.jobs : spec.jobs),
+        threads_(std::to_string(spec.threads_per_job)),
+        status_(spec.runs.size(), "pending") {
+    res_.total = static_cast<long>(spec.runs.size());
+  }
 
-CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt) {
-  const auto t0 = Clock::now();
-  const fs::path out(opt.out_dir);
-  const long jobs = opt.jobs > 0 ? opt.jobs : spec.jobs;
-  const std::string threads = std::to_string(spec.threads_per_job);
-  CampaignResult res;
-  res.total = static_cast<long>(spec.runs.size());
+  CampaignResult run();
 
-  // Which runs: --only names must exist.
-  std::vector<bool> selected(spec.runs.size(), opt.only.empty());
-  for (const auto& n : opt.only) {
+ private:
+  std::vector<bool> selected_runs() const;
+  void plan(const std::vector<bool>& selected);
+  void plan_run(std::size_t k, std::map<std::string, int>& prep_task);
+  void print_plan(const std::vector<bool>& selected) const;
+  void open_output();
+  void run_workers();
+  void start_ready_tasks();
+  bool reap_finished_tasks();
+  void finished(Task& t, const WorkerExit& exit);
+  void launch(Task& t);
+  void fail_run(Task& t, const std::string& why);
+  void draw_figures();
+  void write_csv() const;
+  void progress();
+  void note(const std::string& m);
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+  const CampaignSpec& spec_;
+  const CampaignOptions& opt_;
+  const Clock::time_point t0_;
+  const fs::path out_;
+  const long jobs_;
+  const std::string threads_;  // --threads of every worker
+  CampaignResult res_;
+  std::vector<Task> tasks_;
+  std::vector<std::string> status_;             // per run: "pending", "done" or "failed"
+  std::map<std::string, std::string> messages_;  // run name -> failure message
+  long n_runs_ = 0, n_preps_ = 0;                // tasks of this session
+  long running_ = 0, runs_done_ = 0, runs_failed_ = 0, preps_done_ = 0;
+  double run_seconds_ = 0.0, prep_seconds_ = 0.0;
+  std::ofstream log_;
+};
+
+CampaignResult Campaign::run() {
+  const std::vector<bool> selected = selected_runs();
+  plan(selected);
+  if (opt_.dry_run) {
+    print_plan(selected);
+    return res_;
+  }
+  open_output();
+  run_workers();
+  res_.done = runs_done_;
+  res_.failed = runs_failed_;
+  draw_figures();
+  res_.wall_clock_s = elapsed();
+  note(fmt::format("campaign {} ended: {} runs done now, {} finished earlier, {} failed, {} pending; {}",
+                   spec_.name, res_.done, res_.skipped, res_.failed,
+                   res_.total - res_.done - res_.skipped - res_.failed, duration_text(res_.wall_clock_s)));
+  return res_;
+}
+
+// Which runs: all, or the --only names (which must exist).
+std::vector<bool> Campaign::selected_runs() const {
+  std::vector<bool> selected(spec_.runs.size(), opt_.only.empty());
+  for (const auto& n : opt_.only) {
     bool found = false;
-    for (std::size_t k = 0; k < spec.runs.size(); ++k)
-      if (spec.runs[k].name == n) selected[k] = found = true;
+    for (std::size_t k = 0; k < spec_.runs.size(); ++k)
+      if (spec_.runs[k].name == n) selected[k] = found = true;
     if (!found)
       throw Error(fmt::format("campaign {}: --only {}: no such run (the runs are listed by "
-                              "--dry-run and in campaign.resolved.toml)", spec.file, n));
+                              "--dry-run and in campaign.resolved.toml)", spec_.file, n));
   }
+  return selected;
+}
 
-  // Plan: skip finished runs, refuse a changed finished config, share preparations.
-  std::vector<Task> tasks;
-  std::map<std::string, int> prep_task;  // key -> task index
-  std::vector<std::string> status(spec.runs.size(), "pending");
-  for (std::size_t k = 0; k < spec.runs.size(); ++k) {
-    const CampaignRun& r = spec.runs[k];
-    const fs::path dir = out / "runs" / r.name;
-    const bool finished = fs::exists(dir / "summary.json");
-    if (finished) {
+// The plan: skip finished runs, refuse a changed finished config, share preparations.
+void Campaign::plan(const std::vector<bool>& selected) {
+  std::map<std::string, int> prep_task;  // key -> task index (-1: ready from earlier)
+  for (std::size_t k = 0; k < spec_.runs.size(); ++k) {
+    const CampaignRun& r = spec_.runs[k];
+    const fs::path dir = out_ / "runs" / r.name;
+    if (fs::exists(dir / "summary.json")) {  // finished
       if (read_text(dir / "config.toml") == r.config_text) {
-        status[k] = "done";
-        if (selected[k]) ++res.skipped;
+        status_[k] = "done";
+        if (selected[k]) ++res_.skipped;
         continue;
       }
-      if (selected[k] && !opt.force)
+      if (selected[k] && !opt_.force)
         throw Error(fmt::format("campaign {}: run {} finished with a different config ({}); pass "
                                 "--force to re-run it, or remove that folder",
-                                spec.file, r.name, (dir / "config.toml").string()));
+                                spec_.file, r.name, (dir / "config.toml").string()));
     }
-    if (!selected[k]) continue;
-    Task t;
-    t.label = r.name;
-    t.dir = dir;
-    t.run = k;
-    t.config_text = r.config_text;
-    t.args = {"run", (dir / "config.toml").string(), "--out", dir.string(), "--quiet",
-              "--no-figures", "--threads", threads};
-    std::string from = r.from_state;
-    if (r.from_state.empty()) {
-      const fs::path pdir = out / "prepared" / r.prep_key;
-      from = (pdir / "prepared.state").string();
-      if (!prepared_ready(pdir, r.prep_text)) {
-        auto it = prep_task.find(r.prep_key);
-        if (it == prep_task.end()) {
-          Task p;
-          p.is_prep = true;
-          p.label = r.prep_key;
-          p.dir = pdir;
-          p.config_text = r.config_text;
-          p.prep_text = r.prep_text;
-          p.args = {"run", (pdir / "config.toml").string(), "--out", pdir.string(),
-                    "--stop-after", io::stage_names::prepared, "--quiet", "--no-figures", "--threads", threads};
-          it = prep_task.emplace(r.prep_key, static_cast<int>(tasks.size())).first;
-          tasks.push_back(std::move(p));
-        }
-        t.prep = it->second;
-      } else if (prep_task.count(r.prep_key) == 0) {
-        prep_task.emplace(r.prep_key, -1);
-        ++res.preparations_reused;
+    if (selected[k]) plan_run(k, prep_task);
+  }
+  for (const auto& t : tasks_) (t.is_prep ? n_preps_ : n_runs_)++;
+}
+
+// The task of run k, after the task of its preparation when that is still to be made.
+void Campaign::plan_run(std::size_t k, std::map<std::string, int>& prep_task) {
+  const CampaignRun& r = spec_.runs[k];
+  const fs::path dir = out_ / "runs" / r.name;
+  Task t;
+  t.label = r.name;
+  t.dir = dir;
+  t.run = k;
+  t.config_text = r.config_text;
+  t.args = {"run", (dir / "config.toml").string(), "--out", dir.string(), "--quiet",
+            "--no-figures", "--threads", threads_};
+  std::string from = r.from_state;
+  if (r.from_state.empty()) {
+    const fs::path pdir = out_ / "prepared" / r.prep_key;
+    from = (pdir / "prepared.state").string();
+    if (!prepared_ready(pdir, r.prep_text)) {
+      auto it = prep_task.find(r.prep_key);
+      if (it == prep_task.end()) {
+        Task p;
+        p.is_prep = true;
+        p.label = r.prep_key;
+        p.dir = pdir;
+        p.config_text = r.config_text;
+        p.prep_text = r.prep_text;
+        p.args = {"run", (pdir / "config.toml").string(), "--out", pdir.string(), "--stop-after",
+                  io::stage_names::prepared, "--quiet", "--no-figures", "--threads", threads_};
+        it = prep_task.emplace(r.prep_key, static_cast<int>(tasks_.size())).first;
+        tasks_.push_back(std::move(p));
       }
+      t.prep = it->second;
+    } else if (prep_task.count(r.prep_key) == 0) {
+      prep_task.emplace(r.prep_key, -1);
+      ++res_.preparations_reused;
     }
-    t.args.insert(t.args.end(), {"--from", from});
-    tasks.push_back(std::move(t));
   }
-  long n_runs = 0, n_preps = 0;
-  for (const auto& t : tasks) (t.is_prep ? n_preps : n_runs)++;
+  t.args.insert(t.args.end(), {"--from", from});
+  tasks_.push_back(std::move(t));
+}
 
-  if (opt.dry_run) {
-    std::printf("campaign %s: %ld runs (%ld finished, %ld to run), %ld preparations to make, %ld reused; "
-                "jobs = %ld, threads_per_job = %ld; output %s\n",
-                spec.name.c_str(), res.total, res.skipped, n_runs, n_preps, res.preparations_reused,
-                jobs, spec.threads_per_job, out.string().c_str());
-    for (std::size_t k = 0; k < spec.runs.size(); ++k) {
-      const auto& r = spec.runs[k];
-      std::string vals;
-      for (const auto& [key, v] : r.varied) vals += fmt::format(" {}={}", key, v);
-      std::printf("  %-34s %-8s prep %s%s\n", r.name.c_str(),
-                  !selected[k] ? "-" : status[k] == "done" ? "done" : "to-run",
-                  r.prep_key.empty() ? ("from " + r.from_state).c_str() : r.prep_key.c_str(), vals.c_str());
-    }
-    return res;
+void Campaign::print_plan(const std::vector<bool>& selected) const {
+  std::printf("campaign %s: %ld runs (%ld finished, %ld to run), %ld preparations to make, %ld reused; "
+              "jobs = %ld, threads_per_job = %ld; output %s\n",
+              spec_.name.c_str(), res_.total, res_.skipped, n_runs_, n_preps_, res_.preparations_reused,
+              jobs_, spec_.threads_per_job, out_.string().c_str());
+  for (std::size_t k = 0; k < spec_.runs.size(); ++k) {
+    const auto& r = spec_.runs[k];
+    std::string vals;
+    for (const auto& [key, v] : r.varied) vals += fmt::format(" {}={}", key, v);
+    std::printf("  %-34s %-8s prep %s%s\n", r.name.c_str(),
+                !selected[k] ? "-" : status_[k] == "done" ? "done" : "to-run",
+                r.prep_key.empty() ? ("from " + r.from_state).c_str() : r.prep_key.c_str(), vals.c_str());
   }
+}
 
-  fs::create_directories(out / "runs");
-  fs::create_directories(out / "prepared");
-  io::write_text_file_atomic((out / "campaign.resolved.toml").string(), campaign_resolved_toml(spec));
-  std::ofstream log(out / "campaign.log", std::ios::app);
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  auto note = [&](const std::string& m) {
-    log << fmt::format("[{:>8}] {}\n", duration_text(elapsed()), m) << std::flush;
-  };
+void Campaign::open_output() {
+  fs::create_directories(out_ / "runs");
+  fs::create_directories(out_ / "prepared");
+  io::write_text_file_atomic((out_ / "campaign.resolved.toml").string(), campaign_resolved_toml(spec_));
+  log_.open(out_ / "campaign.log", std::ios::app);
   note(fmt::format("campaign {} ({}): {} runs, {} finished earlier, {} to run, {} preparations to make; "
                    "jobs = {}, threads_per_job = {}",
-                   spec.name, spec.file, res.total, res.skipped, n_runs, n_preps, jobs, spec.threads_per_job));
-
-  std::map<std::string, std::string> messages;  // run name -> failure message
-  auto write_csv = [&] {
-    std::string csv = "name,status";
-    for (const auto& k : spec.varied_keys) csv.append(",").append(csv_field(k));
-    for (const auto& [name, member] : kCsvNumbers) csv.append(",").append(name);
-    csv += ",message\n";
-    for (std::size_t k = 0; k < spec.runs.size(); ++k) {
-      const auto& r = spec.runs[k];
-      csv.append(csv_field(r.name)).append(",").append(status[k]);
-      for (const auto& key : spec.varied_keys) csv.append(",").append(csv_field(resolved_value(r.lab, key)));
-      io::RunSummary sum;  // all NaN: blank cells, also when summary.json cannot be read
-      if (status[k] == "done") {
-        try {
-          sum = io::read_run_summary((out / "runs" / r.name / "summary.json").string());
-        } catch (const Error&) {
-        }
-      }
-      for (const auto& [name, member] : kCsvNumbers) {
-        const double v = sum.*member;
-        csv.append(",").append((std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string()));
-      }
-      const auto m = messages.find(r.name);
-      csv.append(",").append(m == messages.end() ? std::string() : csv_field(m->second)).append("\n");
-    }
-    io::write_text_file_atomic((out / "campaign.csv").string(), csv);
-  };
+                   spec_.name, spec_.file, res_.total, res_.skipped, n_runs_, n_preps_, jobs_,
+                   spec_.threads_per_job));
   write_csv();
+}
 
-  long running = 0, runs_done = 0, runs_failed = 0, preps_done = 0;
-  double run_seconds = 0.0, prep_seconds = 0.0;
-  auto progress = [&] {
-    const double avg_run = runs_done > 0 ? run_seconds / static_cast<double>(runs_done) : NAN;
-    const double avg_prep = preps_done > 0 ? prep_seconds / static_cast<double>(preps_done) : avg_run;
-    const double left = (static_cast<double>(n_runs - runs_done - runs_failed) * avg_run +
-                         static_cast<double>(n_preps - preps_done) * avg_prep) /
-                        static_cast<double>(std::min<long>(jobs, std::max<long>(1, n_runs)));
-    const std::string line =
-        fmt::format("campaign {}: {}/{} runs done, {} running, {} failed, preparations {}/{}, "
-                    "elapsed {}, about {} left",
-                    spec.name, runs_done + res.skipped, n_runs + res.skipped, running, runs_failed,
-                    preps_done, n_preps, duration_text(elapsed()),
-                    duration_text(left));
-    note(line);
-    if (opt.progress != nullptr) std::fprintf(opt.progress, "%s\n", line.c_str());
-  };
-
-  auto launch = [&](Task& t) {
-    fs::remove_all(t.dir);  // a half-finished folder is cleared
-    fs::create_directories(t.dir);
-    io::write_text_file_atomic((t.dir / "config.toml").string(), t.config_text);
-    if (t.is_prep) io::write_text_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
-    t.pid = spawn_worker(opt.binary, t.args, (t.dir / "run.log").string());
-    t.started = Clock::now();
-    t.state = Task::running;
-    ++running;
-    note(fmt::format("start {} {}: {} {}", t.is_prep ? "preparation" : "run", t.label, opt.binary,
-                     [&] { std::string s; for (const auto& a : t.args) s += a + " "; return s; }()));
-  };
-  auto fail_run = [&](Task& t, const std::string& why) {
-    t.state = Task::failed;
-    t.message = why;
-    status[t.run] = "failed";
-    messages[t.label] = why;
-    ++runs_failed;
-    note(fmt::format("FAILED run {}: {}", t.label, why));
-    if (opt.progress != nullptr) std::fprintf(opt.progress, "campaign %s: run %s failed: %s\n",
-                                              spec.name.c_str(), t.label.c_str(), why.c_str());
-  };
-
+// Until no worker runs: start what can start, wait, collect the ended workers.
+void Campaign::run_workers() {
   progress();
   auto last_progress = Clock::now();
   for (;;) {
-    // Start what can start: preparations first, then runs whose preparation is ready.
-    for (int pass = 0; pass < 2; ++pass)
-      for (auto& t : tasks) {
-        if (running >= jobs) break;
-        if (t.state != Task::waiting || t.is_prep != (pass == 0)) continue;
-        if (!t.is_prep && t.prep >= 0) {
-          const Task& p = tasks[static_cast<std::size_t>(t.prep)];
-          if (p.state == Task::failed) {
-            fail_run(t, fmt::format("preparation {} failed: {}", p.label, p.message));
-            continue;
-          }
-          if (p.state != Task::ok) continue;
-        }
-        launch(t);
-      }
-    if (running == 0) break;
-    std::this_thread::sleep_for(std::chrono::duration<double>(opt.poll_seconds));
-    bool changed = false;
-    for (auto& t : tasks) {
-      if (t.state != Task::running) continue;
-      const std::optional<WorkerExit> exit = poll_worker(t.pid);
-      if (!exit) continue;
-      --running;
-      changed = true;
-      t.seconds = std::chrono::duration<double>(Clock::now() - t.started).count();
-      const bool exited_ok = exit->ok();
-      const std::string why =
-          exit->lost       ? "lost the worker process"
-          : exit->signaled ? fmt::format("killed by signal {}; {}", exit->signal, last_line(t.dir / "run.log"))
-                           : fmt::format("exit status {}: {}", exit->status, last_line(t.dir / "run.log"));
-      if (t.is_prep) {
-        const bool ok = exited_ok && fs::exists(t.dir / "prepared.state");
-        t.state = ok ? Task::ok : Task::failed;
-        t.message = ok ? "" : why;
-        if (ok) {
-          ++preps_done;
-          ++res.preparations_run;
-          prep_seconds += t.seconds;
-        } else {
-          ++preps_done;
-        }
-        note(fmt::format("{} preparation {} in {}{}", ok ? "finished" : "FAILED", t.label,
-                         duration_text(t.seconds), ok ? "" : ": " + why));
-      } else if (exited_ok && fs::exists(t.dir / "summary.json")) {
-        t.state = Task::ok;
-        status[t.run] = "done";
-        ++runs_done;
-        run_seconds += t.seconds;
-        note(fmt::format("finished run {} in {}", t.label, duration_text(t.seconds)));
-      } else {
-        fail_run(t, why);
-      }
-    }
+    start_ready_tasks();
+    if (running_ == 0) break;
+    std::this_thread::sleep_for(std::chrono::duration<double>(opt_.poll_seconds));
+    const bool changed = reap_finished_tasks();
     if (changed) write_csv();
-    if (changed || Clock::now() - last_progress > std::chrono::duration<double>(opt.progress_seconds)) {
+    if (changed || Clock::now() - last_progress > std::chrono::duration<double>(opt_.progress_seconds)) {
       progress();
       last_progress = Clock::now();
     }
   }
   write_csv();
-  res.done = runs_done;
-  res.failed = runs_failed;
+}
 
-  if (opt.figures)
-    for (const auto& t : tasks)
-      if (!t.is_prep && t.state == Task::ok && spec.runs[t.run].lab.output.figures) {
-        try {
-          opt.figures(t.dir.string());
-        } catch (const Error& e) {
-          note(fmt::format("warning: run {} is complete but its plots are not: {}", t.label, e.what()));
-          if (opt.progress != nullptr)
-            std::fprintf(opt.progress, "granlab: warning: run %s is complete but its plots are not: %s\n",
-                         t.label.c_str(), e.what());
+// Preparations first, then runs whose preparation is ready; a run whose preparation failed
+// fails with it.
+void Campaign::start_ready_tasks() {
+  for (int pass = 0; pass < 2; ++pass)
+    for (auto& t : tasks_) {
+      if (running_ >= jobs_) break;
+      if (t.state != Task::waiting || t.is_prep != (pass == 0)) continue;
+      if (!t.is_prep && t.prep >= 0) {
+        const Task& p = tasks_[static_cast<std::size_t>(t.prep)];
+        if (p.state == Task::failed) {
+          fail_run(t, fmt::format("preparation {} failed: {}", p.label, p.message));
+          continue;
         }
+        if (p.state != Task::ok) continue;
       }
-  res.wall_clock_s = elapsed();
-  note(fmt::format("campaign {} ended: {} runs done now, {} finished earlier, {} failed, {} pending; {}",
-                   spec.name, res.done, res.skipped, res.failed,
-                   res.total - res.done - res.skipped - res.failed, duration_text(res.wall_clock_s)));
-  return res;
+      launch(t);
+    }
+}
+
+// Whether any running worker ended (each one that did is booked).
+bool Campaign::reap_finished_tasks() {
+  bool changed = false;
+  for (auto& t : tasks_) {
+    if (t.state != Task::running) continue;
+    const std::optional<WorkerExit> exit = poll_worker(t.pid);
+    if (!exit) continue;
+    --running_;
+    changed = true;
+    finished(t, *exit);
+  }
+  return changed;
+}
+
+void Campaign::finished(Task& t, const WorkerExit& exit) {
+  t.seconds = std::chrono::duration<double>(Clock::now() - t.started).count();
+  const std::string why =
+      exit.lost       ? "lost the worker process"
+      : exit.signaled ? fmt::format("killed by signal {}; {}", exit.signal, last_line(t.dir / "run.log"))
+                      : fmt::format("exit status {}: {}", exit.status, last_line(t.dir / "run.log"));
+  if (t.is_prep) {
+    const bool ok = exit.ok() && fs::exists(t.dir / "prepared.state");
+    t.state = ok ? Task::ok : Task::failed;
+    t.message = ok ? "" : why;
+    ++preps_done_;
+    if (ok) {
+      ++res_.preparations_run;
+      prep_seconds_ += t.seconds;
+    }
+    note(fmt::format("{} preparation {} in {}{}", ok ? "finished" : "FAILED", t.label,
+                     duration_text(t.seconds), ok ? "" : ": " + why));
+  } else if (exit.ok() && fs::exists(t.dir / "summary.json")) {
+    t.state = Task::ok;
+    status_[t.run] = "done";
+    ++runs_done_;
+    run_seconds_ += t.seconds;
+    note(fmt::format("finished run {} in {}", t.label, duration_text(t.seconds)));
+  } else {
+    fail_run(t, why);
+  }
+}
+
+void Campaign::launch(Task& t) {
+  fs::remove_all(t.dir);  // a half-finished folder is cleared
+  fs::create_directories(t.dir);
+  io::write_text_file_atomic((t.dir / "config.toml").string(), t.config_text);
+  if (t.is_prep) io::write_text_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
+  t.pid = spawn_worker(opt_.binary, t.args, (t.dir / "run.log").string());
+  t.started = Clock::now();
+  t.state = Task::running;
+  ++running_;
+  std::string command;
+  for (const auto& a : t.args) command += a + " ";
+  note(fmt::format("start {} {}: {} {}", t.is_prep ? "preparation" : "run", t.label, opt_.binary,
+                   command));
+}
+
+void Campaign::fail_run(Task& t, const std::string& why) {
+  t.state = Task::failed;
+  t.message = why;
+  status_[t.run] = "failed";
+  messages_[t.label] = why;
+  ++runs_failed_;
+  note(fmt::format("FAILED run {}: {}", t.label, why));
+  if (opt_.progress != nullptr)
+    std::fprintf(opt_.progress, "campaign %s: run %s failed: %s\n", spec_.name.c_str(),
+                 t.label.c_str(), why.c_str());
+}
+
+// The plots of the runs finished in this session (a failure is a warning: the run is done).
+void Campaign::draw_figures() {
+  if (!opt_.figures) return;
+  for (const auto& t : tasks_) {
+    if (t.is_prep || t.state != Task::ok || !spec_.runs[t.run].lab.output.figures) continue;
+    try {
+      opt_.figures(t.dir.string());
+    } catch (const Error& e) {
+      note(fmt::format("warning: run {} is complete but its plots are not: {}", t.label, e.what()));
+      if (opt_.progress != nullptr)
+        std::fprintf(opt_.progress, "granlab: warning: run %s is complete but its plots are not: %s\n",
+                     t.label.c_str(), e.what());
+    }
+  }
+}
+
+// campaign.csv: a row per run with its status, varied values and summary numbers.
+void Campaign::write_csv() const {
+  std::string csv = "name,status";
+  for (const auto& k : spec_.varied_keys) csv.append(",").append(csv_field(k));
+  for (const auto& [name, member] : kCsvNumbers) csv.append(",").append(name);
+  csv += ",message\n";
+  for (std::size_t k = 0; k < spec_.runs.size(); ++k) {
+    const auto& r = spec_.runs[k];
+    csv.append(csv_field(r.name)).append(",").append(status_[k]);
+    for (const auto& key : spec_.varied_keys) csv.append(",").append(csv_field(resolved_value(r.lab, key)));
+    io::RunSummary sum;  // all NaN: blank cells, also when summary.json cannot be read
+    if (status_[k] == "done") {
+      try {
+        sum = io::read_run_summary((out_ / "runs" / r.name / "summary.json").string());
+      } catch (const Error&) {
+      }
+    }
+    for (const auto& [name, member] : kCsvNumbers) {
+      const double v = sum.*member;
+      csv.append(",").append((std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string()));
+    }
+    const auto m = messages_.find(r.name);
+    csv.append(",").append(m == messages_.end() ? std::string() : csv_field(m->second)).append("\n");
+  }
+  io::write_text_file_atomic((out_ / "campaign.csv").string(), csv);
+}
+
+void Campaign::progress() {
+  const double avg_run = runs_done_ > 0 ? run_seconds_ / static_cast<double>(runs_done_) : NAN;
+  const double avg_prep = preps_done_ > 0 ? prep_seconds_ / static_cast<double>(preps_done_) : avg_run;
+  const double left = (static_cast<double>(n_runs_ - runs_done_ - runs_failed_) * avg_run +
+                       static_cast<double>(n_preps_ - preps_done_) * avg_prep) /
+                      static_cast<double>(std::min<long>(jobs_, std::max<long>(1, n_runs_)));
+  const std::string line =
+      fmt::format("campaign {}: {}/{} runs done, {} running, {} failed, preparations {}/{}, "
+                  "elapsed {}, about {} left",
+                  spec_.name, runs_done_ + res_.skipped, n_runs_ + res_.skipped, running_,
+                  runs_failed_, preps_done_, n_preps_, duration_text(elapsed()), duration_text(left));
+  note(line);
+  if (opt_.progress != nullptr) std::fprintf(opt_.progress, "%s\n", line.c_str());
+}
+
+void Campaign::note(const std::string& m) {
+  log_ << fmt::format("[{:>8}] {}\n", duration_text(elapsed()), m) << std::flush;
+}
+
+}  // namespace
+
+CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt) {
+  return Campaign(spec, opt).run();
 }
 
 }  // namespace granlab::runs

@@ -1,11 +1,11 @@
 #include "runs/lab_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
-#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -15,20 +15,21 @@
 #include "io/stage_names.hpp"
 #include "io/text_file.hpp"
 #include "io/vtu_writer.hpp"
+#include "lab/psd.hpp"
+#include "lab/stages.hpp"
 #include "measurements/fabric.hpp"
 #include "measurements/measurement_sphere.hpp"
 #include "measurements/strength.hpp"
 #include "measurements/void_ratio.hpp"
 #include "runs/history_columns.hpp"
 #include "runs/progress.hpp"
-#include "lab/psd.hpp"
-#include "lab/stages.hpp"
 
 namespace granlab::runs {
 
 using namespace granlab::lab;  // the lab's configs, sessions and stages
 
 namespace fs = std::filesystem;
+namespace stage_names = io::stage_names;
 using io::ColumnKind;
 
 namespace {
@@ -87,13 +88,26 @@ void write_psd(const fs::path& file, const engine::Simulation& sim, const Psd& p
 struct ShearSeries {
   std::vector<double> eps_1, phi, q, p, e, cn, balance, servo, inertial;
   SampleState last;
+
+  void add(const SampleState& st) {
+    eps_1.push_back(st.strain.eps_1);
+    phi.push_back(st.stress.phi_m_deg);
+    q.push_back(st.stress.q);
+    p.push_back(st.stress.p);
+    e.push_back(st.void_ratio);
+    cn.push_back(st.coordination.mechanical);
+    balance.push_back(st.balance_error);
+    servo.push_back(st.servo_error);
+    inertial.push_back(st.inertial_number);
+    last = st;
+  }
 };
 
-void save_state(const engine::Simulation& sim, const fs::path& file, const std::string& stage) {
+void save_state(const engine::Simulation& sim, const fs::path& file, const char* stage) {
   const std::string tmp = file.string() + ".tmp";
   sim.save(tmp);
   fs::rename(tmp, file);
-  io::write_text_file_atomic(file.string() + ".stage", stage + "\n");
+  io::write_text_file_atomic(file.string() + ".stage", std::string(stage) + "\n");
 }
 
 void write_snapshot(const fs::path& dir, int index, double strain, const engine::Simulation& sim,
@@ -236,17 +250,6 @@ void add_shear_results(io::RunSummary& sum, const ShearSeries& shear,
   sum.inertial_number_max = i_max;
 }
 
-// summary.json of a run stopped after preparation or isotropic compression.
-void write_stage_summary(const fs::path& dir, const LabConfig& cfg, const LabSession& s) {
-  io::RunSummary sum = describe(cfg);
-  sum.stopped_after = s.reports.empty() ? std::string("") : s.reports.back().name;
-  sum.n_particles = static_cast<std::int64_t>(s.sim().particles().size());
-  sum.steps = s.sim().step_count();
-  sum.stages = stage_summaries(s.reports);
-  sum.warnings = static_cast<std::int64_t>(s.warnings.size());
-  io::write_run_summary((dir / "summary.json").string(), sum);
-}
-
 void prepare_folder(const RunOptions& o) {
   if (o.out_dir.empty()) throw Error("run: no output folder given");
   const fs::path d(o.out_dir);
@@ -259,16 +262,199 @@ void prepare_folder(const RunOptions& o) {
   fs::create_directories(d / "snapshots");
 }
 
+// Where a run starts: a fresh assembly, or a saved state (--from).
+enum class Start { fresh, prepared, isotropic };
+
+Start start_of(const RunOptions& opt) {
+  if (opt.from_state.empty()) return Start::fresh;
+  if (!fs::exists(opt.from_state))
+    throw Error(fmt::format("--from {}: no such file", opt.from_state));
+  return saved_state_stage(opt.from_state) == stage_names::prepared ? Start::prepared
+                                                                    : Start::isotropic;
+}
+
+void write_resolved_config(const fs::path& dir, const LabConfig& cfg, const RunOptions& opt) {
+  io::write_text_file_atomic(
+      (dir / "config.resolved.toml").string(),
+      cfg.resolved.to_toml("granlab: the resolved configuration of this run (every key, with "
+                           "the value in force)\n" +
+                           std::string(opt.from_state.empty() ? "" : "started from " + opt.from_state)));
+}
+
+// One run into its folder: the session's observers write history.csv, fabric.csv, the
+// snapshots and the progress line; the stages run in order; summary.json at the end.
+class LabRun {
+ public:
+  LabRun(const LabConfig& cfg, const RunOptions& opt, std::chrono::steady_clock::time_point t0);
+  LabRun(const LabRun&) = delete;
+  LabRun& operator=(const LabRun&) = delete;
+
+  void run(Start start);
+
+ private:
+  void observe();
+  void on_row(const std::string& stage, const SampleState& st);
+  bool prepare();  // false: stopped after it (--stop-after prepared)
+  void restore();
+  bool compress();  // false: stopped after it (--stop-after isotropic)
+  void shear();
+  void write_stage_summary();
+  void write_summary(const SampleState& before_shear);
+  void write_warnings();
+
+  const LabConfig& cfg_;
+  const RunOptions& opt_;
+  const std::chrono::steady_clock::time_point t0_;
+  const fs::path dir_;
+  io::HistoryWriter history_;
+  io::HistoryWriter fabric_;
+  ProgressLine progress_;
+  LabSession s_;
+  ShearSeries shear_;
+  io::PvdCollection pvd_;
+  int snapshot_index_ = 0;
+  std::map<engine::ParticleId, Vec3> shear_start_;  // snapshot displacements count from here
+  std::optional<measurements::UniformityCheck> uniformity_;
+};
+
+LabRun::LabRun(const LabConfig& cfg, const RunOptions& opt,
+               std::chrono::steady_clock::time_point t0)
+    : cfg_(cfg),
+      opt_(opt),
+      t0_(t0),
+      dir_(opt.out_dir),
+      history_((dir_ / "history.csv").string(), history_header(), opt.force),
+      fabric_((dir_ / "fabric.csv").string(), fabric_columns(), opt.force),
+      progress_(stderr, cfg.output.progress_seconds),
+      s_(cfg) {
+  observe();
+}
+
+void LabRun::observe() {
+  s_.on_row = [this](const std::string& stage, const SampleState& st) { on_row(stage, st); };
+  if (cfg_.output.snapshots) {
+    s_.on_snapshot = [this](double strain, const engine::Simulation& sim) {
+      write_snapshot(dir_ / "snapshots", snapshot_index_++, strain, sim, shear_start_, pvd_);
+      pvd_.write((dir_ / "snapshots.pvd").string());
+    };
+  }
+  if (opt_.progress) {
+    s_.on_progress = [this](const std::string& stage, double f, const std::string& status) {
+      progress_.update(stage, f, status, s_.sim().step_count());
+    };
+  }
+  s_.on_warning = [this](const std::string& m) { progress_.message("granlab: warning: " + m); };
+}
+
+void LabRun::on_row(const std::string& stage, const SampleState& st) {
+  history_.row(history_cells(stage, st));
+  if (stage != stage_names::shear) return;
+  if (shear_start_.empty())
+    for (std::size_t k = 0; k < s_.sim().particles().size(); ++k)
+      shear_start_[s_.sim().particles().id[k]] = s_.sim().particles().x[k];
+  shear_.add(st);
+  write_fabric_rows(fabric_, s_.sim(), st.strain.eps_1);
+}
+
+void LabRun::run(Start start) {
+  if (start == Start::fresh) {
+    if (!prepare()) return;
+  } else {
+    restore();
+  }
+  if (start != Start::isotropic && !compress()) return;
+  shear();
+}
+
+bool LabRun::prepare() {
+  prepare_ucm(s_);
+  write_psd(dir_ / "psd.csv", s_.sim(), cfg_.assembly.psd);
+  vertical_stage(s_);
+  save_state(s_.sim(), dir_ / "prepared.state", stage_names::prepared);
+  if (opt_.stop_after != stage_names::prepared) return true;
+  progress_.finish();
+  write_stage_summary();
+  return false;
+}
+
+void LabRun::restore() {
+  s_.set_simulation(engine::Simulation::restore(opt_.from_state));
+  StageReport restored;
+  restored.name = stage_names::restored;
+  restored.ended = "at once";
+  restored.detail = "from " + opt_.from_state;
+  s_.reports.push_back(restored);
+}
+
+bool LabRun::compress() {
+  assign_test_model(s_);
+  isotropic_stage(s_);
+  save_state(s_.sim(), dir_ / "isotropic.state", stage_names::isotropic);
+  const auto& P = s_.sim().particles();
+  uniformity_ = measurements::uniformity_check(wall_box(s_.sim()), P.x, P.radius);
+  if (!uniformity_->pass)
+    s_.warn(fmt::format("uniformity check: void ratios of the {} measurement spheres deviate "
+                        "up to {:.1f} % from their mean (allowed 10 %)",
+                        uniformity_->void_ratios.size(), 100 * uniformity_->max_relative_deviation));
+  if (opt_.stop_after != stage_names::isotropic) return true;
+  progress_.finish();
+  write_stage_summary();
+  return false;
+}
+
+void LabRun::shear() {
+  const SampleState before_shear = measure(s_.sim(), ShearReference{wall_box(s_.sim()), 0, 0, 0});
+  const double e_target = cfg_.preparation.void_ratios.back();  // e_ini_target of summary.json
+  if (auto w = void_ratio_warning(before_shear.void_ratio, e_target)) s_.warn(*w);
+  shear_stage(s_);
+  progress_.finish();
+  history_.close();
+  fabric_.close();
+  write_summary(before_shear);
+  write_warnings();
+}
+
+// summary.json of a run stopped after preparation or isotropic compression.
+void LabRun::write_stage_summary() {
+  io::RunSummary sum = describe(cfg_);
+  sum.stopped_after = s_.reports.empty() ? std::string("") : s_.reports.back().name;
+  sum.n_particles = static_cast<std::int64_t>(s_.sim().particles().size());
+  sum.steps = s_.sim().step_count();
+  sum.stages = stage_summaries(s_.reports);
+  sum.warnings = static_cast<std::int64_t>(s_.warnings.size());
+  io::write_run_summary((dir_ / "summary.json").string(), sum);
+}
+
+// summary.json of a sheared run (docs/outputs.md).
+void LabRun::write_summary(const SampleState& before_shear) {
+  io::RunSummary sum = describe(cfg_);
+  sum.n_particles = static_cast<std::int64_t>(s_.sim().particles().size());
+  add_shear_results(sum, shear_, before_shear, cfg_.preparation.void_ratios.back());
+  sum.wall_clock_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  sum.steps = s_.sim().step_count();
+  sum.stages = stage_summaries(s_.reports);
+  if (uniformity_) sum.uniformity = uniformity_summary(*uniformity_);
+  sum.warnings = static_cast<std::int64_t>(s_.warnings.size());
+  io::write_run_summary((dir_ / "summary.json").string(), sum);
+}
+
+void LabRun::write_warnings() {
+  if (s_.warnings.empty()) return;
+  std::string text;
+  for (const auto& w : s_.warnings) text += w + "\n";
+  io::write_text_file_atomic((dir_ / "warnings.txt").string(), text);
+}
+
 }  // namespace
 
 std::string saved_state_stage(const std::string& state_file) {
   std::ifstream in(state_file + ".stage");
   std::string stage;
-  if (!(in >> stage) || (stage != io::stage_names::prepared && stage != io::stage_names::isotropic))
+  if (!(in >> stage) || (stage != stage_names::prepared && stage != stage_names::isotropic))
     throw Error(fmt::format("{}: not a saved lab state ({}.stage is missing or names no stage "
                             "'{}' or '{}')",
-                            state_file, state_file, io::stage_names::prepared,
-                            io::stage_names::isotropic));
+                            state_file, state_file, stage_names::prepared, stage_names::isotropic));
   return stage;
 }
 
@@ -283,124 +469,10 @@ std::optional<std::string> void_ratio_warning(double e_before_shear, double e_ta
 
 void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::string start_stage = "fresh";
-  if (!opt.from_state.empty()) {
-    if (!fs::exists(opt.from_state))
-      throw Error(fmt::format("--from {}: no such file", opt.from_state));
-    start_stage = saved_state_stage(opt.from_state);
-  }
+  const Start start = start_of(opt);
   prepare_folder(opt);
-  const fs::path dir(opt.out_dir);
-  io::write_text_file_atomic(
-      (dir / "config.resolved.toml").string(),
-      cfg.resolved.to_toml("granlab: the resolved configuration of this run (every key, with "
-                           "the value in force)\n" +
-                           std::string(opt.from_state.empty() ? "" : "started from " + opt.from_state)));
-
-  io::HistoryWriter history((dir / "history.csv").string(), history_header(), opt.force);
-  io::HistoryWriter fabric((dir / "fabric.csv").string(), fabric_columns(), opt.force);
-  ProgressLine progress(stderr, cfg.output.progress_seconds);
-  LabSession s(cfg);
-  ShearSeries shear;
-  io::PvdCollection pvd;
-  int snapshot_index = 0;
-  std::map<engine::ParticleId, Vec3> shear_start;
-
-  s.on_row = [&](const std::string& stage, const SampleState& st) {
-    const auto& e = st.strain;
-    const auto& q = st.stress;
-    history.row(history_cells(stage, st));
-    if (stage == io::stage_names::shear) {
-      if (shear_start.empty())  // displacements of the snapshots are counted from here
-        for (std::size_t k = 0; k < s.sim().particles().size(); ++k)
-          shear_start[s.sim().particles().id[k]] = s.sim().particles().x[k];
-      shear.eps_1.push_back(e.eps_1);
-      shear.phi.push_back(q.phi_m_deg);
-      shear.q.push_back(q.q);
-      shear.p.push_back(q.p);
-      shear.e.push_back(st.void_ratio);
-      shear.cn.push_back(st.coordination.mechanical);
-      shear.balance.push_back(st.balance_error);
-      shear.servo.push_back(st.servo_error);
-      shear.inertial.push_back(st.inertial_number);
-      shear.last = st;
-      write_fabric_rows(fabric, s.sim(), e.eps_1);
-    }
-  };
-  if (cfg.output.snapshots) {
-    s.on_snapshot = [&](double strain, const engine::Simulation& sim) {
-      write_snapshot(dir / "snapshots", snapshot_index++, strain, sim, shear_start, pvd);
-      pvd.write((dir / "snapshots.pvd").string());
-    };
-  }
-  if (opt.progress) {
-    s.on_progress = [&](const std::string& stage, double f, const std::string& status) {
-      progress.update(stage, f, status, s.sim().step_count());
-    };
-  }
-  s.on_warning = [&](const std::string& m) { progress.message("granlab: warning: " + m); };
-
-  measurements::UniformityCheck uniformity;
-  bool have_uniformity = false;
-  if (start_stage == "fresh") {
-    prepare_ucm(s);
-    write_psd(dir / "psd.csv", s.sim(), cfg.assembly.psd);
-    vertical_stage(s);
-    save_state(s.sim(), dir / "prepared.state", io::stage_names::prepared);
-    if (opt.stop_after == io::stage_names::prepared) {
-      progress.finish();
-      write_stage_summary(dir, cfg, s);
-      return;
-    }
-  } else {
-    s.set_simulation(engine::Simulation::restore(opt.from_state));
-    StageReport restored;
-    restored.name = io::stage_names::restored;
-    restored.ended = "at once";
-    restored.detail = "from " + opt.from_state;
-    s.reports.push_back(restored);
-  }
-  if (start_stage != io::stage_names::isotropic) {
-    assign_test_model(s);
-    isotropic_stage(s);
-    save_state(s.sim(), dir / "isotropic.state", io::stage_names::isotropic);
-    const auto& P = s.sim().particles();
-    uniformity = measurements::uniformity_check(wall_box(s.sim()), P.x, P.radius);
-    have_uniformity = true;
-    if (!uniformity.pass)
-      s.warn(fmt::format("uniformity check: void ratios of the {} measurement spheres deviate "
-                         "up to {:.1f} % from their mean (allowed 10 %)",
-                         uniformity.void_ratios.size(), 100 * uniformity.max_relative_deviation));
-    if (opt.stop_after == io::stage_names::isotropic) {
-      progress.finish();
-      write_stage_summary(dir, cfg, s);
-      return;
-    }
-  }
-  const SampleState before_shear = measure(s.sim(), ShearReference{wall_box(s.sim()), 0, 0, 0});
-  const double e_target = cfg.preparation.void_ratios.back();  // e_ini_target of summary.json
-  if (auto w = void_ratio_warning(before_shear.void_ratio, e_target)) s.warn(*w);
-  shear_stage(s);
-  progress.finish();
-  history.close();
-  fabric.close();
-
-  // summary.json (docs/outputs.md)
-  io::RunSummary sum = describe(cfg);
-  sum.n_particles = static_cast<std::int64_t>(s.sim().particles().size());
-  add_shear_results(sum, shear, before_shear, e_target);
-  sum.wall_clock_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sum.steps = s.sim().step_count();
-  sum.stages = stage_summaries(s.reports);
-  if (have_uniformity) sum.uniformity = uniformity_summary(uniformity);
-  sum.warnings = static_cast<std::int64_t>(s.warnings.size());
-  io::write_run_summary((dir / "summary.json").string(), sum);
-  if (!s.warnings.empty()) {
-    std::string text;
-    for (const auto& w : s.warnings) text += w + "\n";
-    io::write_text_file_atomic((dir / "warnings.txt").string(), text);
-  }
+  write_resolved_config(fs::path(opt.out_dir), cfg, opt);
+  LabRun(cfg, opt, t0).run(start);
 }
 
 }  // namespace granlab::runs
