@@ -10,29 +10,28 @@ namespace granlab::lab {
 
 using walls::WallId;
 
-void vertical_stage(LabSession& s) {
-  const LabConfig& c = s.config();
+void vertical_stage(LabSession& s, const PreparationInputs& in) {
   const std::int64_t step0 = s.sim().step_count();
   // The top wall servo-controlled to the vertical stress like a compacting wall (ucm.cpp): the
   // gain from the measured response, the speed capped at the compaction rate, the particles
   // following it affinely; an unjammed assembly is compacted to its jamming point this way.
   engine::Simulation& sim = s.sim();
   const double height = sim.wall(WallId::z_hi).position - sim.wall(WallId::z_lo).position;
-  sim.set_wall_servo(WallId::z_hi, c.preparation.vertical_stress,
-                     walls::ServoSettings{c.engine.servo_relaxation,
-                                          c.preparation.compaction_strain_rate * height, true});
+  sim.set_wall_servo(WallId::z_hi, in.preparation.vertical_stress,
+                     walls::ServoSettings{in.engine.servo_relaxation,
+                                          in.preparation.compaction_strain_rate * height, true});
   sim.set_affine_axis(2);
   EquilibriumCriteria eq;
-  eq.ratio = c.preparation.equilibrium_ratio;
-  eq.stress_scale = c.preparation.vertical_stress;
-  eq.motion = c.preparation.equilibrium_motion;
-  eq.stress_tolerance = c.isotropic.stress_tolerance;
-  eq.max_steps = c.preparation.equilibrium_max_steps;
+  eq.ratio = in.preparation.equilibrium_ratio;
+  eq.stress_scale = in.preparation.vertical_stress;
+  eq.motion = in.preparation.equilibrium_motion;
+  eq.stress_tolerance = in.vertical_stress_tolerance;
+  eq.max_steps = in.preparation.equilibrium_max_steps;
   StageReport r = equilibrate(s, io::stage_names::vertical, eq);
   sim.set_affine_axis(-1);
   r.steps = s.sim().step_count() - step0;
   r.detail = fmt::format("sigma_zz = {:.1f} Pa (target {:.1f}); {}",
-                         s.sim().wall_stress(WallId::z_hi), c.preparation.vertical_stress,
+                         s.sim().wall_stress(WallId::z_hi), in.preparation.vertical_stress,
                          r.detail);
   s.reports.push_back(r);
   s.sim().set_wall_fixed(WallId::z_hi);

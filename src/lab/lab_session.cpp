@@ -46,34 +46,4 @@ void LabSession::warn(const std::string& message) {
   if (on_warning) on_warning(message);
 }
 
-contact::ModelParams preparation_model(const LabConfig& cfg) {
-  contact::ModelParams m = cfg.model;
-  m.beta = 0.0;  // β = 0 during preparation (docs/lab.md, "Under-compaction layers")
-  m.mu = cfg.preparation.mu;
-  return m;
-}
-
-engine::SimulationConfig engine_config(const LabConfig& cfg, const contact::ModelParams& model) {
-  engine::SimulationConfig e;
-  e.dt = cfg.engine.dt;
-  e.local_damping = cfg.engine.local_damping;
-  e.model = model;
-  e.wall_model = cfg.wall;
-  e.skin = cfg.engine.skin;
-  e.dt_policy = cfg.engine.refuse_unstable_dt ? engine::TimeStepPolicy::refuse
-                                              : engine::TimeStepPolicy::warn;
-  e.servo.relaxation = cfg.engine.servo_relaxation;
-  e.servo.max_speed = cfg.engine.servo_max_speed;
-  return e;
-}
-
-engine::SimulationConfig preparation_engine_config(const LabConfig& cfg) {
-  engine::SimulationConfig e = engine_config(cfg, preparation_model(cfg));
-  if (cfg.preparation.relaxation == "fire") {
-    e.local_damping = 0.0;
-    e.fire.enabled = true;
-  }
-  return e;
-}
-
 }  // namespace granlab::lab

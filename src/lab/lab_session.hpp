@@ -63,14 +63,4 @@ class LabSession {
   std::unique_ptr<engine::Simulation> sim_;
 };
 
-// The contact law of the preparation: the test's E, ξ, ζ_c and dashpots with β = 0 and the
-// preparation friction (docs/lab.md, "Under-compaction layers").
-contact::ModelParams preparation_model(const LabConfig& cfg);
-
-// The engine settings of a test.
-engine::SimulationConfig engine_config(const LabConfig& cfg, const contact::ModelParams& model);
-// The engine settings of the preparation: the preparation model, and its relaxation
-// (preparation.relaxation: "fire" = FIRE with no local damping, "damping" = the test's α).
-engine::SimulationConfig preparation_engine_config(const LabConfig& cfg);
-
 }  // namespace granlab::lab

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lab/lab_session.hpp"
+#include "lab/preparation.hpp"
 
 namespace granlab::lab {
 
@@ -30,12 +31,12 @@ StageReport equilibrate(LabSession& s, const std::string& stage, const Equilibri
 // Multi-layer under-compaction (docs/lab.md, "Under-compaction layers"): layer after layer
 // generated loose above the assembly, the whole assembly compressed by the top wall to the
 // layer's target void ratio, then brought to equilibrium. Creates the simulation (β = 0,
-// preparation friction).
-void prepare_ucm(LabSession& s);
+// preparation friction). Reads its settings from `in` only (preparation.hpp).
+void prepare_ucm(LabSession& s, const PreparationInputs& in);
 
 // Move the top wall until the vertical stress is preparation.vertical_stress (docs/lab.md,
-// "Vertical stage, alternation and isotropic compression").
-void vertical_stage(LabSession& s);
+// "Vertical stage, alternation and isotropic compression"). Reads its settings from `in` only.
+void vertical_stage(LabSession& s, const PreparationInputs& in);
 
 // "Alternation" (docs/lab.md, "Vertical stage, alternation and isotropic compression"): β and μ
 // of the test assigned to every contact.

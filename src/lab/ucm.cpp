@@ -76,15 +76,14 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
 
 }  // namespace
 
-void prepare_ucm(LabSession& s) {
-  const LabConfig& c = s.config();
-  const AssemblyConfig& A = c.assembly;
-  const PreparationConfig& P = c.preparation;
+void prepare_ucm(LabSession& s, const PreparationInputs& in) {
+  const AssemblyConfig& A = in.assembly;
+  const PreparationConfig& P = in.preparation;
   const auto N = static_cast<std::size_t>(A.n_particles);
   const std::size_t layers = P.void_ratios.size();
   const double Lx = A.box_x, Ly = A.box_y;
 
-  std::vector<double> radii = generate_diameters(A.psd, N, c.seed);
+  std::vector<double> radii = generate_diameters(A.psd, N, in.seed);
   for (double& r : radii) r *= 0.5;
   const double r_max = *std::max_element(radii.begin(), radii.end());
   if (2.0 * r_max >= std::min(Lx, Ly))
@@ -119,7 +118,7 @@ void prepare_ucm(LabSession& s) {
       old_r = s.sim().particles().radius;
     }
     PlacementOptions opt;
-    opt.seed = c.seed * 1000003ULL + k + 1;
+    opt.seed = in.seed * 1000003ULL + k + 1;
     const std::vector<Vec3> pos = place_spheres(layer_r, region, old_x, old_r, opt);
 
     if (!s.has_simulation()) {
@@ -127,7 +126,7 @@ void prepare_ucm(LabSession& s) {
       for (std::size_t q = 0; q < count; ++q)
         ps.add_particle(pos[q], layer_r[q], A.density, static_cast<int>(k + 1));
       Box box{Vec3{0, 0, 0}, Vec3{Lx, Ly, base + height}, {false, false, false}};
-      s.set_simulation(engine::Simulation(std::move(ps), box, preparation_engine_config(c)));
+      s.set_simulation(engine::Simulation(std::move(ps), box, preparation_engine_config(in)));
     } else {
       engine::Simulation& sim = s.sim();
       sim.set_wall_position(WallId::z_hi, base + height);
@@ -145,7 +144,7 @@ void prepare_ucm(LabSession& s) {
     std::string compaction_ended = "target";
     if (target_top < top) {
       if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
-                      c.engine.servo_relaxation, 2000)) {
+                      in.engine.servo_relaxation, 2000)) {
         compaction_ended = "jammed";
         s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
                            "(the top wall, pressing at up to preparation.vertical_stress = {:g} "

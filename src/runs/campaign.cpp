@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "io/toml_section.hpp"
+#include "lab/preparation.hpp"
 
 namespace granlab::runs {
 
@@ -206,21 +207,13 @@ std::string run_name_label(const std::string& key, const toml::node& v) {
 }
 
 std::string preparation_text(const LabConfig& cfg) {
-  static const std::set<std::string> model_keys{"E", "xi", "c_n", "c_s"};
-  std::string out;
-  for (const auto& e : cfg.resolved.entries()) {
-    const std::string& t = e.table;
-    const bool use = (t.empty() && e.key == "seed") || t == "assembly" || t.rfind("assembly.", 0) == 0 ||
-                     t == "preparation" || t == "wall" || (t == "engine" && e.key != "threads") ||
-                     (t == "model" && model_keys.count(e.key) != 0);
-    if (use) out += (t.empty() ? "" : t + ".") + e.key + " = " + e.value + "\n";
-  }
-  return out;
+  return lab::preparation_text(lab::preparation_inputs(cfg));
 }
 
 std::string preparation_key(const LabConfig& cfg) {
-  return sanitize(fmt::format("{}_n{}_seed{}_{}", cfg.preparation.sample, cfg.assembly.n_particles,
-                              cfg.seed, fnv1a_hex(preparation_text(cfg)).substr(0, 10)));
+  const PreparationInputs in = lab::preparation_inputs(cfg);
+  return sanitize(fmt::format("{}_n{}_seed{}_{}", in.preparation.sample, in.assembly.n_particles,
+                              in.seed, fnv1a_hex(lab::preparation_text(in)).substr(0, 10)));
 }
 
 CampaignSpec read_campaign_text(const std::string& text, const std::string& file,

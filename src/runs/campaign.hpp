@@ -42,10 +42,9 @@ CampaignSpec read_campaign_file(const std::string& path);
 CampaignSpec read_campaign_text(const std::string& text, const std::string& name,
                                 const std::string& base_dir);
 
-// Everything that affects the UCM preparation, one "key = value" line each (resolved values):
-// seed, [assembly] with its psd, [preparation], [engine] (but threads), [wall], and from
-// [model] only E, xi, c_n, c_s (preparation runs at beta = 0 with preparation.mu, so the
-// rotational rows are off and beta, mu, zeta_c, rolling, twisting, equal_stiffness do not act).
+// Everything the preparation stages take, one "key = value" line each: the text of
+// lab::preparation_inputs (lab/preparation.hpp), the one struct those stages read their settings
+// from. Runs whose texts are equal share one prepared sample.
 std::string preparation_text(const lab::LabConfig& cfg);
 // A readable folder name for the preparation: <sample>_n<N>_seed<S>_<hash of the text>.
 std::string preparation_key(const lab::LabConfig& cfg);

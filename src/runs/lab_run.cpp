@@ -15,6 +15,7 @@
 #include "io/stage_names.hpp"
 #include "io/text_file.hpp"
 #include "io/vtu_writer.hpp"
+#include "lab/preparation.hpp"
 #include "lab/psd.hpp"
 #include "lab/stages.hpp"
 #include "measurements/fabric.hpp"
@@ -367,9 +368,10 @@ void LabRun::run(Start start) {
 }
 
 bool LabRun::prepare() {
-  prepare_ucm(s_);
+  const PreparationInputs inputs = preparation_inputs(cfg_);
+  prepare_ucm(s_, inputs);
   write_psd(dir_ / "psd.csv", s_.sim(), cfg_.assembly.psd);
-  vertical_stage(s_);
+  vertical_stage(s_, inputs);
   save_state(s_.sim(), dir_ / "prepared.state", stage_names::prepared);
   if (opt_.stop_after != stage_names::prepared) return true;
   progress_.finish();

@@ -188,13 +188,30 @@ set = { "preparation.mu" = 0.2 }
   EXPECT_EQ(shared.rfind("dense_n10000_seed1_", 0), 0u) << shared;
   EXPECT_EQ(by_name(s, "loose").prep_key.rfind("loose_", 0), 0u);
 
+  // The text: what the preparation stages take (lab::PreparationInputs), not the test's law.
   const std::string text = gp::preparation_text(s.runs[0].lab);
-  EXPECT_NE(text.find("model.E = "), std::string::npos);
+  EXPECT_EQ(text, s.runs[0].prep_text);
+  EXPECT_NE(text.find("preparation_model.E = "), std::string::npos);
+  EXPECT_NE(text.find("preparation_model.beta = 0\n"), std::string::npos);
   EXPECT_NE(text.find("preparation.mu = "), std::string::npos);
   EXPECT_NE(text.find("assembly.psd.d_min = "), std::string::npos);
-  EXPECT_EQ(text.find("model.beta"), std::string::npos);
+  EXPECT_NE(text.find("isotropic.stress_tolerance = "), std::string::npos);
   EXPECT_EQ(text.find("engine.threads"), std::string::npos);
-  EXPECT_EQ(text.find("isotropic."), std::string::npos);
+  EXPECT_EQ(text.find("isotropic.sigma3"), std::string::npos);
+  EXPECT_EQ(text.find("shear."), std::string::npos);
+}
+
+// The vertical stage, part of the shared preparation, ends when the top wall is within
+// isotropic.stress_tolerance of the vertical stress: two configs differing only there prepare
+// different samples, so they must not share one.
+TEST(CampaignSpec, StressToleranceOfTheVerticalStageChangesThePreparationKey) {
+  const auto a = granlab::lab::read_lab_config_text("[isotropic]\nstress_tolerance = 0.01\n", "a.toml");
+  const auto b = granlab::lab::read_lab_config_text("[isotropic]\nstress_tolerance = 0.02\n", "b.toml");
+  EXPECT_NE(gp::preparation_key(a), gp::preparation_key(b));
+  const auto s = gp::read_campaign_text("[matrix]\n\"isotropic.stress_tolerance\" = [0.01, 0.02]\n",
+                                        "t.toml", ".");
+  ASSERT_EQ(s.runs.size(), 2u);
+  EXPECT_NE(s.runs[0].prep_key, s.runs[1].prep_key);
 }
 
 TEST(CampaignSpec, RunNameLabelsAreReadable) {
