@@ -73,12 +73,12 @@ void run_lab_bench(const BenchOptions& o) {
       "BENCH code=granlab-lab N=%zu steps=%lld loop_s=%.3f contacts=%.0f candidates=%.0f "
       "ns_per_contact_step=%.1f "
       "ns_per_particle_step=%.1f neigh_builds=%lld threads=%d phases_pct: integrate=%.1f "
-      "walls=%.1f neighbours=%.1f contacts=%.1f forces=%.1f measure=%.1f rows=%.1f\n",
+      "walls=%.1f neighbours=%.1f contacts=%.1f forces=%.1f book_keeping=%.1f rows=%.1f\n",
       r.particles, static_cast<long long>(r.steps), r.loop_s, r.mean_contacts, r.candidate_pairs,
       r.loop_s / static_cast<double>(r.steps) / std::max(1.0, r.mean_contacts) * 1e9,
       r.loop_s / static_cast<double>(r.steps) / static_cast<double>(r.particles) * 1e9,
       static_cast<long long>(r.neighbour_builds), r.threads, share(t.integrate), share(t.walls),
-      share(t.neighbours), share(t.contacts), share(t.forces), share(t.measure), share(rows));
+      share(t.neighbours), share(t.contacts), share(t.forces), share(t.book_keeping), share(rows));
   std::fflush(stdout);
 }
 

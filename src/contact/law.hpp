@@ -24,18 +24,20 @@ namespace granlab::contact {
 // Energy dissipated in one step, per mechanism [J] (Eqs. 37–40; docs/contact-model.md, "Energy").
 template <class S>
 struct BasicDissipation {
-  S plastic_s{0.0};  // tangential sliding
-  S plastic_r{0.0};  // rolling at the rolling limit
-  S plastic_t{0.0};  // twisting at the twisting limit
-  S viscous{0.0};    // all four dashpots (normal + tangential + rolling + twisting)
+// The names are those of the whole chain: the ledger (engine/energy_ledger.hpp), a sample's
+// state and the history.csv columns (docs/outputs.md).
+  S D_s{0.0};     // plastic: tangential sliding
+  S D_r{0.0};     // plastic: rolling at the rolling limit
+  S D_t{0.0};     // plastic: twisting at the twisting limit
+  S D_visc{0.0};  // viscous: all four dashpots (normal + tangential + rolling + twisting)
 };
 using Dissipation = BasicDissipation<double>;
 template <class S>
 inline BasicDissipation<S>& operator+=(BasicDissipation<S>& a, const BasicDissipation<S>& b) {
-  a.plastic_s += b.plastic_s;
-  a.plastic_r += b.plastic_r;
-  a.plastic_t += b.plastic_t;
-  a.viscous += b.viscous;
+  a.D_s += b.D_s;
+  a.D_r += b.D_r;
+  a.D_t += b.D_t;
+  a.D_visc += b.D_visc;
   return a;
 }
 
@@ -257,7 +259,7 @@ template <bool Energy, bool Dashpots, class S>
   using V = VecOf<S>;
   BasicContactResult<S> r;
   BasicDissipation<S>* d = Energy ? &r.dissipated : nullptr;
-  S* const viscous = d ? &d->viscous : nullptr;
+  S* const viscous = d ? &d->D_visc : nullptr;
   const V& n = m.n;
 
   carry_history(s, n, m.dspin);  // docs/contact-model.md, "History in a moving contact frame"
@@ -277,7 +279,7 @@ template <bool Energy, bool Dashpots, class S>
 
   // Tangential (Table 1, row 2): F_s ← F_s − K_s Δu_s, |F_s| ≤ μ F_n.
   r.sliding = detail::spring_row<Dashpots>(s.F_s, r.F_s, m.du_s, p.K_s, p.mu * fn.elastic, p.c_s,
-                                           inv_dt, d ? &d->plastic_s : nullptr, viscous);
+                                           inv_dt, d ? &d->D_s : nullptr, viscous);
 
   // Rolling and twisting parts of the relative rotation (Eq. 33).
   const S dtheta_t = dot(m.dtheta, n);
@@ -286,12 +288,12 @@ template <bool Energy, bool Dashpots, class S>
   // Rolling (Table 1, row 3): M_r ← M_r − K_r Δθ_r, |M_r| ≤ ζ_c F_n R / 4.
   r.rolling = detail::spring_row<Dashpots>(s.M_r, r.M_r, dtheta_r, p.K_r,
                                            p.roll_cap_per_Fn * fn.elastic, p.c_r, inv_dt,
-                                           d ? &d->plastic_r : nullptr, viscous);
+                                           d ? &d->D_r : nullptr, viscous);
 
   // Twisting (Table 1, row 4): M_t ← M_t − K_t Δθ_t, |M_t| ≤ 0.65 μ F_n R.
   r.twisting = detail::spring_row<Dashpots>(s.M_t, r.M_t, dtheta_t, p.K_t,
                                             p.twist_cap_per_Fn * fn.elastic, p.c_t, inv_dt,
-                                            d ? &d->plastic_t : nullptr, viscous);
+                                            d ? &d->D_t : nullptr, viscous);
 
   // Forces and moments on i and j (docs/contact-model.md, "Forces and moments"):
   // T_i = (−r'_i n) × F_s + M, T_j = (r'_j n) × (−F_s) − M, both from the one cross product
@@ -319,14 +321,22 @@ inline ContactResult evaluate(const ContactParams& p, ContactState& s, const Con
 
 // --- energy -----------------------------------------------------------------------------------
 
-// Elastic energy stored in a contact, per direction (Eq. 37) [J].
+// Elastic energy stored in a contact, per direction (Eq. 37) [J]; the same names (and this
+// type) in the ledger's sums, a sample's state and the history.csv columns.
 struct ElasticEnergy {
-  double normal = 0.0;      // F_n²/(2 K_n) with the elastic F_n
-  double tangential = 0.0;  // |F_s|²/(2 K_s)
-  double rolling = 0.0;     // |M_r|²/(2 K_r)
-  double twisting = 0.0;    // M_t²/(2 K_t)
-  double total() const { return normal + tangential + rolling + twisting; }
+  double E_n = 0.0;  // normal: F_n²/(2 K_n) with the elastic F_n
+  double E_s = 0.0;  // tangential: |F_s|²/(2 K_s)
+  double E_r = 0.0;  // rolling: |M_r|²/(2 K_r)
+  double E_t = 0.0;  // twisting: M_t²/(2 K_t)
+  double total() const { return E_n + E_s + E_r + E_t; }
 };
+inline ElasticEnergy& operator+=(ElasticEnergy& a, const ElasticEnergy& b) {
+  a.E_n += b.E_n;
+  a.E_s += b.E_s;
+  a.E_r += b.E_r;
+  a.E_t += b.E_t;
+  return a;
+}
 ElasticEnergy elastic_energy(const ContactParams& p, const ContactState& s, double u_n);
 
 }  // namespace granlab::contact

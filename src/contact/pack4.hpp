@@ -45,8 +45,8 @@ namespace granlab::contact {
           granlab::lane(q.n, l)};
 }
 [[gnu::always_inline]] inline Dissipation dissipation_lane(const BasicDissipation<Pack4>& q, int l) {
-  return {granlab::lane(q.plastic_s, l), granlab::lane(q.plastic_r, l),
-          granlab::lane(q.plastic_t, l), granlab::lane(q.viscous, l)};
+  return {granlab::lane(q.D_s, l), granlab::lane(q.D_r, l),
+          granlab::lane(q.D_t, l), granlab::lane(q.D_visc, l)};
 }
 
 }  // namespace granlab::contact

@@ -47,7 +47,7 @@ void Simulation::report_overlap_blow_up() const {
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pairs_.active[k]) continue;
     const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
-    const double u = P_.radius[i] + P_.radius[j] - norm(box_.minimum_image(P_.x[i] - P_.x[j]));
+    const double u = pair_overlap(k);
     const double r = std::min(P_.radius[i], P_.radius[j]);
     if (u > frac * r)
       throw Error("blow-up at step " + std::to_string(step_) + ": overlap " + fmt(u) +
@@ -59,9 +59,7 @@ void Simulation::report_overlap_blow_up() const {
     if (!wall_contacts_.active[k]) continue;
     const std::uint32_t i = wall_contacts_.p[k];
     const auto id = static_cast<walls::WallId>(wall_contacts_.wall[k]);
-    const int a = walls::axis_of(id);
-    const double u = P_.radius[i] - (P_.x[i][a] - walls_[wall_contacts_.wall[k]].position) *
-                                        walls::inward_normal(id)[a];
+    const double u = wall_overlap(k);
     if (u > frac * P_.radius[i])
       throw Error("blow-up at step " + std::to_string(step_) + ": overlap " + fmt(u) +
                   " m of particle id " + std::to_string(P_.id[i]) + " with wall " +

@@ -6,7 +6,7 @@
 namespace granlab::engine {
 
 double EnergyLedger::balance_error() const {
-  const double scale = std::max({std::abs(supplied()), elastic_start + kinetic_start, 1e-300});
+  const double scale = std::max({std::abs(supplied()), E_e_start + E_k_start, 1e-300});
   return std::abs(residual()) / scale;
 }
 

@@ -70,7 +70,7 @@ void Simulation::relax_fire() {
     fire_.downhill = 0;
     ++fire_.freezes;
   }
-  if (cfg_.ledger) ledger_.local_damping += removed;
+  if (cfg_.ledger) ledger_.D_damp += removed;
 }
 
 }  // namespace granlab::engine

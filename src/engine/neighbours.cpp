@@ -32,9 +32,7 @@ void Simulation::rebuild_tables(const std::vector<ContactRecord>& pair_history,
   for (std::size_t i = 0; i < P_.size(); ++i) {
     for (int q = 0; q < walls::kWallCount; ++q) {
       if (!walls_[q].enabled) continue;
-      const auto id = static_cast<walls::WallId>(q);
-      const int a = walls::axis_of(id);
-      const double gap = (P_.x[i][a] - walls_[q].position) * walls::inward_normal(id)[a];
+      const double gap = walls::centre_distance(static_cast<walls::WallId>(q), walls_[q].position, P_.x[i]);
       if (gap - P_.radius[i] < skin_)
         candidates.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint8_t>(q));
     }

@@ -12,8 +12,8 @@ struct PhaseTimes {
   double neighbours = 0.0;  // displacement check and Verlet rebuilds [s]
   double contacts = 0.0;    // the contact law on every pair and wall contact [s]
   double forces = 0.0;      // per-particle gather, damping, second half kick (and FIRE) [s]
-  double measure = 0.0;     // boundary work and the ledger's dissipation [s]
-  double total() const { return integrate + walls + neighbours + contacts + forces + measure; }
+  double book_keeping = 0.0;  // boundary work, wall response stiffness, the ledger's dissipation [s]
+  double total() const { return integrate + walls + neighbours + contacts + forces + book_keeping; }
 };
 
 // Adds the time since the last lap to one field of a PhaseTimes; does nothing without one.

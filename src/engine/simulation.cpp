@@ -205,46 +205,66 @@ void Simulation::update_box_from_walls() {
 
 // --- model -----------------------------------------------------------------------------------
 
+// New parameters for every active contact of `table` (params_of(k)); the springs of directions
+// that no longer exist are emptied. Returns the change of stored elastic energy [J].
+template <class Table, class ParamsOf, class OverlapOf>
+double reassign_params(Table& table, ParamsOf params_of, OverlapOf overlap_of) {
+  double before = 0.0, after = 0.0;
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    if (!table.active[k]) continue;
+    const double u_n = overlap_of(k);
+    before += contact::elastic_energy(table.params[k], table.state[k], u_n).total();
+    table.set_params(k, params_of(k));
+    contact::ContactState& s = table.state[k];
+    if (table.params[k].K_s <= 0.0) s.F_s = {};  // a spring that no longer exists holds nothing
+    if (table.params[k].K_r <= 0.0) s.M_r = {};
+    if (table.params[k].K_t <= 0.0) s.M_t = 0.0;
+    after += contact::elastic_energy(table.params[k], s, u_n).total();
+  }
+  return after - before;
+}
+
 void Simulation::set_model(const contact::ModelParams& m) {
   cfg_.model = m;
-  double before = 0.0, after = 0.0;
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (!pairs_.active[k]) continue;
-    const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
-    const double u_n = P_.radius[i] + P_.radius[j] - norm(box_.minimum_image(P_.x[i] - P_.x[j]));
-    before += contact::elastic_energy(pairs_.params[k], pairs_.state[k], u_n).total();
-    pairs_.set_params(k, contact::sphere_sphere_params(m, P_.radius[i], P_.radius[j]));
-    contact::ContactState& s = pairs_.state[k];
-    if (pairs_.params[k].K_s <= 0.0) s.F_s = {};  // a spring that no longer exists holds nothing
-    if (pairs_.params[k].K_r <= 0.0) s.M_r = {};
-    if (pairs_.params[k].K_t <= 0.0) s.M_t = 0.0;
-    after += contact::elastic_energy(pairs_.params[k], s, u_n).total();
-  }
+  const double change = reassign_params(
+      pairs_,
+      [&](std::size_t k) {
+        return contact::sphere_sphere_params(m, P_.radius[pairs_.i[k]], P_.radius[pairs_.j[k]]);
+      },
+      [&](std::size_t k) { return pair_overlap(k); });
   set_wall_model(cfg_.wall_model);  // wall params depend on the model too (E, ξ, β, ζ_c)
-  ledger_.model_change += after - before;
+  ledger_.W_model += change;
   check_time_step();
 }
 
 void Simulation::set_wall_model(const contact::WallModel& wm) {
   cfg_.wall_model = wm;
-  double before = 0.0, after = 0.0;
-  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
-    if (!wall_contacts_.active[k]) continue;
-    const std::uint32_t i = wall_contacts_.p[k];
-    const auto id = static_cast<WallId>(wall_contacts_.wall[k]);
-    const int a = walls::axis_of(id);
-    const double gap = (P_.x[i][a] - walls_[wall_contacts_.wall[k]].position) *
-                       walls::inward_normal(id)[a];  // centre–plane distance [m]
-    const double u_n = P_.radius[i] - gap;
-    before += contact::elastic_energy(wall_contacts_.params[k], wall_contacts_.state[k], u_n).total();
-    wall_contacts_.params[k] = contact::sphere_wall_params(cfg_.model, wm, P_.radius[i]);
-    contact::ContactState& s = wall_contacts_.state[k];
-    if (wall_contacts_.params[k].K_s <= 0.0) s.F_s = {};
-    if (wall_contacts_.params[k].K_r <= 0.0) s.M_r = {};
-    if (wall_contacts_.params[k].K_t <= 0.0) s.M_t = 0.0;
-    after += contact::elastic_energy(wall_contacts_.params[k], s, u_n).total();
-  }
-  ledger_.model_change += after - before;
+  ledger_.W_model += reassign_params(
+      wall_contacts_,
+      [&](std::size_t k) {
+        return contact::sphere_wall_params(cfg_.model, wm, P_.radius[wall_contacts_.p[k]]);
+      },
+      [&](std::size_t k) { return wall_overlap(k); });
+}
+
+// --- contact geometry (the one place each formula is written) -------------------------------
+
+Vec3 Simulation::pair_separation(std::size_t k) const {
+  return box_.minimum_image(P_.x[pairs_.i[k]] - P_.x[pairs_.j[k]]);
+}
+
+double Simulation::pair_overlap(std::size_t k) const {
+  return P_.radius[pairs_.i[k]] + P_.radius[pairs_.j[k]] - norm(pair_separation(k));
+}
+
+double Simulation::wall_centre_distance(std::size_t k) const {
+  const auto id = static_cast<WallId>(wall_contacts_.wall[k]);
+  return walls::centre_distance(id, walls_[wall_contacts_.wall[k]].position,
+                                P_.x[wall_contacts_.p[k]]);
+}
+
+double Simulation::wall_overlap(std::size_t k) const {
+  return P_.radius[wall_contacts_.p[k]] - wall_centre_distance(k);
 }
 
 void Simulation::set_ledger(bool on) {
@@ -290,10 +310,9 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     c.id_j = P_.id[j];
     c.index_i = i;
     c.index_j = j;
-    const Vec3 d = box_.minimum_image(P_.x[i] - P_.x[j]);
-    const double dist = norm(d);
-    c.normal = d / dist;
-    c.overlap = P_.radius[i] + P_.radius[j] - dist;
+    const Vec3 d = pair_separation(k);
+    c.normal = d / norm(d);
+    c.overlap = pair_overlap(k);
     c.contact_point = P_.x[i] - c.normal * (P_.radius[i] - 0.5 * c.overlap);
     c.force_i = pairs_.out[k].force_i;
     c.params = &pairs_.params[k];
@@ -311,8 +330,7 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     c.id_i = P_.id[i];
     c.index_i = i;
     c.normal = walls::inward_normal(c.wall);
-    const int a = walls::axis_of(c.wall);
-    const double gap = (P_.x[i][a] - walls_[wall_contacts_.wall[k]].position) * c.normal[a];
+    const double gap = wall_centre_distance(k);
     c.overlap = P_.radius[i] - gap;
     c.contact_point = P_.x[i] - c.normal * gap;
     c.force_i = wall_contacts_.out[k].force_i;

@@ -145,7 +145,7 @@ class Simulation {
   void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const;  // step.cpp
   // Forces gathered per particle, local damping, and (kick) the second half kick; ledger: D_d, W_g.
   void gather_damp_kick(bool kick);
-  void measure();
+  void book_keeping();  // step.cpp: boundary work, wall response stiffness, ledger dissipation
   void relax_fire();  // fire.cpp
 
   // Helpers.
@@ -170,11 +170,18 @@ class Simulation {
            norm2(P_.v[i]) > lim * lim || norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim;
   }
   void report_overlap_blow_up() const;
+  // Contact geometry, each formula written once (simulation.cpp): pair k's separation x_i − x_j
+  // (minimum image, from j to i) and overlap u_n = r_i + r_j − |x_i − x_j|; wall contact k's
+  // centre–plane distance (walls::centre_distance) and overlap u_n = r_i − distance [m].
+  Vec3 pair_separation(std::size_t k) const;
+  double pair_overlap(std::size_t k) const;
+  double wall_centre_distance(std::size_t k) const;
+  double wall_overlap(std::size_t k) const;
   void check_time_step();
   void update_box_from_walls();
   void compute_ledger_state() const;     // ledger.cpp: the current stored energies
   void accumulate_dissipation();
-  ElasticParts elastic_energy_now() const;
+  contact::ElasticEnergy elastic_energy_now() const;
   double wall_velocity_for_step(int w) const;
   walls::ServoSettings with_default_cap(walls::ServoSettings s) const;
 

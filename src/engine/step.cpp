@@ -25,8 +25,8 @@ void Simulation::step_once() {
   gather_damp_kick(true);   // per-particle sums in fixed id order, local damping, v += a Δt/2
   if (cfg_.fire.enabled) relax_fire();  // FIRE: velocities turned towards the forces, or zeroed
   clock.lap(&PhaseTimes::forces);
-  measure();                // boundary work; the ledger's dissipation
-  clock.lap(&PhaseTimes::measure);
+  book_keeping();           // boundary work, the walls' response stiffness, the ledger's dissipation
+  clock.lap(&PhaseTimes::book_keeping);
 }
 
 // v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), and the blow-up test, in
@@ -158,8 +158,8 @@ void Simulation::gather_damp_kick(bool kick) {
       total.dissipated += part.dissipated;
       total.gravity += part.gravity;
     }
-    ledger_.local_damping += total.dissipated;
-    ledger_.gravity_work += total.gravity;
+    ledger_.D_damp += total.dissipated;
+    ledger_.W_g += total.gravity;
   }
 }
 
@@ -217,13 +217,13 @@ void Simulation::evaluate_contacts(double dt_eval) {
   if (overlap_blown_) report_overlap_blow_up();
 }
 
-void Simulation::measure() {
+void Simulation::book_keeping() {
   for (int w = 0; w < walls::kWallCount; ++w) {
     // W += ½(F⁰ + F¹)·Δu, Δu along the wall's axis (trapezoidal, like the contact springs).
     const int a = walls::axis_of(static_cast<walls::WallId>(w));
     const double dW = 0.5 * (wall_force_old_[w][a] + walls_[w].force[a]) * wall_step_du_[w];
     walls_[w].work += dW;
-    ledger_.boundary_work += dW;
+    ledger_.W += dW;
     // The response stiffness (walls/wall.hpp): normal force change per inward displacement.
     walls::Wall& wall = walls_[w];
     const Vec3 n = walls::inward_normal(static_cast<walls::WallId>(w));

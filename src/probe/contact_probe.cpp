@@ -106,9 +106,9 @@ namespace {
 
 void write_energies(std::ostream& out, const ProbeRow& r) {
   out << fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}",
-                     r.elastic.normal, r.elastic.tangential, r.elastic.rolling,
-                     r.elastic.twisting, r.dissipated.plastic_s, r.dissipated.plastic_r,
-                     r.dissipated.plastic_t);
+                     r.elastic.E_n, r.elastic.E_s, r.elastic.E_r,
+                     r.elastic.E_t, r.dissipated.D_s, r.dissipated.D_r,
+                     r.dissipated.D_t);
 }
 
 }  // namespace

@@ -56,6 +56,13 @@ inline Vec3 inward_normal(WallId w) {
   return n;
 }
 
+// Distance [m] from a sphere centre x to the plane of wall w at `position`, counted positive
+// into the box; a sphere of radius r overlaps the wall by u_n = r − distance.
+inline double centre_distance(WallId w, double position, const Vec3& x) {
+  const int a = axis_of(w);
+  return (x[a] - position) * inward_normal(w)[a];
+}
+
 // Normal stress the particles exert on a wall, compressive > 0 [Pa]: the normal component of
 // the force the wall exerts on the particles (it points inward when they push) over its area.
 inline double normal_stress(WallId w, const Wall& wall, double area) {

@@ -48,7 +48,7 @@ TEST(Tangential, LoadUnloadReverseByHand) {
   EXPECT_FALSE(r.sliding);
   for (int k = 0; k < 50; ++k) {
     r = evaluate(kP, s, frame_motion(kUn, 0, {du, 0, 0}, {}));
-    slip_energy += r.dissipated.plastic_s;
+    slip_energy += r.dissipated.D_s;
   }
   // u_s = 1e-6 m > slip displacement μF_n/K_s = 7.5e-7 m: at the cap, 2.5e-7 m of sliding
   EXPECT_TRUE(r.sliding);
@@ -77,7 +77,7 @@ TEST(Rolling, LoadUnloadReverseByHand) {
   double d = 0.0;
   for (int k = 0; k < 50; ++k) {
     r = evaluate(kP, s, frame_motion(kUn, 0, {}, {0, dth, 0}));
-    d += r.dissipated.plastic_r;
+    d += r.dissipated.D_r;
   }
   EXPECT_TRUE(r.rolling);
   EXPECT_NEAR(r.M_r.y, -3.15e-7, 1e-20);
@@ -146,9 +146,9 @@ TEST(Limits, FollowAFallingNormalForce) {
   EXPECT_NEAR(norm(r.F_s), 0.005, 1e-15);
   EXPECT_NEAR(norm(r.M_r), 3.15e-7 / 2, 1e-20);
   EXPECT_NEAR(std::abs(r.M_t), 1.95e-7 / 2, 1e-20);
-  EXPECT_NEAR(r.dissipated.plastic_s, 0.005 * 0.005 / kP.K_s, 1e-18);
-  EXPECT_NEAR(r.dissipated.plastic_r, (3.15e-7 / 2) * (3.15e-7 / 2) / kP.K_r, 1e-16);
-  EXPECT_NEAR(r.dissipated.plastic_t, (1.95e-7 / 2) * (1.95e-7 / 2) / kP.K_t, 1e-16);
+  EXPECT_NEAR(r.dissipated.D_s, 0.005 * 0.005 / kP.K_s, 1e-18);
+  EXPECT_NEAR(r.dissipated.D_r, (3.15e-7 / 2) * (3.15e-7 / 2) / kP.K_r, 1e-16);
+  EXPECT_NEAR(r.dissipated.D_t, (1.95e-7 / 2) * (1.95e-7 / 2) / kP.K_t, 1e-16);
 }
 
 TEST(Dashpots, ActiveWhileElasticOffAtTheLimit) {
@@ -163,12 +163,12 @@ TEST(Dashpots, ActiveWhileElasticOffAtTheLimit) {
   EXPECT_NEAR(r.F_s.x, -p.K_s * du - p.c_s * du / dt, 1e-15);
   EXPECT_NEAR(r.M_r.y, -p.K_r * dth - p.c_r * dth / dt, 1e-20);
   EXPECT_NEAR(r.M_t, -p.K_t * dth - p.c_t * dth / dt, 1e-20);
-  EXPECT_GT(r.dissipated.viscous, 0.0);
+  EXPECT_GT(r.dissipated.D_visc, 0.0);
   for (int k = 0; k < 300; ++k)
     r = evaluate(p, s, frame_motion(kUn, 0, {du, 0, 0}, {0, dth, dth}, dt));
   EXPECT_TRUE(r.sliding && r.rolling && r.twisting);
   EXPECT_DOUBLE_EQ(r.F_s.x, -0.01);  // exactly the cap: no dashpot at the limit
   EXPECT_DOUBLE_EQ(r.M_r.y, -p.roll_cap_per_Fn * 0.02);
   EXPECT_DOUBLE_EQ(r.M_t, -p.twist_cap_per_Fn * 0.02);
-  EXPECT_EQ(r.dissipated.viscous, 0.0);  // no normal motion and all dashpots off
+  EXPECT_EQ(r.dissipated.D_visc, 0.0);  // no normal motion and all dashpots off
 }

@@ -53,8 +53,8 @@ Balance run(int n, bool dashpots) {
     b.work -= dot(0.5 * (prev.F_s + r.F_s), du_s);
     b.work -= dot(0.5 * (prev.M_r + r.M_r), Vec3{dth.x, dth.y, 0});
     b.work -= 0.5 * (prev.M_t + r.M_t) * dth.z;
-    b.dissipated += r.dissipated.plastic_s + r.dissipated.plastic_r + r.dissipated.plastic_t +
-                    r.dissipated.viscous;
+    b.dissipated += r.dissipated.D_s + r.dissipated.D_r + r.dissipated.D_t +
+                    r.dissipated.D_visc;
     prev = r;
     b.elastic_end = elastic_energy(p, s, u_n).total();
   }
@@ -91,8 +91,8 @@ TEST(Energy, ElasticEnergyPerDirectionByHand) {
   s.M_r = Vec3{0, 3e-8, 0};
   s.M_t = -2e-8;
   const ElasticEnergy e = elastic_energy(p, s, 1e-6);
-  EXPECT_NEAR(e.normal, 0.5 * 2e4 * 1e-12, 1e-24);          // F_n²/2K_n = ½ K_n u_n²
-  EXPECT_NEAR(e.tangential, 0.005 * 0.005 / (2 * 2e4 / 1.5), 1e-22);
-  EXPECT_NEAR(e.rolling, 9e-16 / (2 * 4.5e-6), 1e-24);
-  EXPECT_NEAR(e.twisting, 4e-16 / (2 * 6e-6), 1e-24);
+  EXPECT_NEAR(e.E_n, 0.5 * 2e4 * 1e-12, 1e-24);          // F_n²/2K_n = ½ K_n u_n²
+  EXPECT_NEAR(e.E_s, 0.005 * 0.005 / (2 * 2e4 / 1.5), 1e-22);
+  EXPECT_NEAR(e.E_r, 9e-16 / (2 * 4.5e-6), 1e-24);
+  EXPECT_NEAR(e.E_t, 4e-16 / (2 * 6e-6), 1e-24);
 }

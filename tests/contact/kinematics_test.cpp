@@ -83,7 +83,7 @@ TEST(Kinematics, EnergyAccountingDoesNotChangeTheForces) {
     EXPECT_TRUE(on[k].force_i == off[k].force_i);  // bit-identical
     EXPECT_TRUE(on[k].torque_i == off[k].torque_i);
     EXPECT_TRUE(on[k].torque_j == off[k].torque_j);
-    EXPECT_EQ(off[k].dissipated.plastic_s + off[k].dissipated.viscous, 0.0);
+    EXPECT_EQ(off[k].dissipated.D_s + off[k].dissipated.D_visc, 0.0);
   }
 }
 

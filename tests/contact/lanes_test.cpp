@@ -79,10 +79,10 @@ void expect_lane_equal(const ContactResult& a, const BasicContactResult<Pack4>& 
   EXPECT_EQ(a.rolling, b.rolling[l]);
   EXPECT_EQ(a.twisting, b.twisting[l]);
   const Dissipation d = dissipation_lane(b.dissipated, l);
-  EXPECT_TRUE(same_bits(a.dissipated.plastic_s, d.plastic_s));
-  EXPECT_TRUE(same_bits(a.dissipated.plastic_r, d.plastic_r));
-  EXPECT_TRUE(same_bits(a.dissipated.plastic_t, d.plastic_t));
-  EXPECT_TRUE(same_bits(a.dissipated.viscous, d.viscous));
+  EXPECT_TRUE(same_bits(a.dissipated.D_s, d.D_s));
+  EXPECT_TRUE(same_bits(a.dissipated.D_r, d.D_r));
+  EXPECT_TRUE(same_bits(a.dissipated.D_t, d.D_t));
+  EXPECT_TRUE(same_bits(a.dissipated.D_visc, d.D_visc));
 }
 
 template <bool Energy, bool Dashpots>

@@ -56,7 +56,7 @@ TEST(Checkpoint, RestoredRunIsBitIdentical) {
   }
   EXPECT_EQ(a.contact_count(), b.contact_count());
   EXPECT_NEAR(a.ledger().residual(), b.ledger().residual(), 1e-12 * a.ledger().supplied());
-  EXPECT_NEAR(a.ledger().plastic(), b.ledger().plastic(), 1e-12 * a.ledger().plastic());
+  EXPECT_NEAR(a.ledger().D_p(), b.ledger().D_p(), 1e-12 * a.ledger().D_p());
 }
 
 // Everything a measurement reads, keyed by ids (independent of the memory order).

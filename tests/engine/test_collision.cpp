@@ -80,12 +80,12 @@ TEST(Collision, NoDashpotIsPerfectlyElasticAndSymmetric) {
   cfg.local_damping = 0.0;
   cfg.dt = 1e-3;
   Simulation sim(std::move(ps), Box{{-1e-3, -1e-3, -1e-3}, {1e-3, 1e-3, 1e-3}, {}}, cfg);
-  const double E0 = sim.ledger().kinetic();
+  const double E0 = sim.ledger().E_k();
   sim.step(600);
   const ParticleSet& p = sim.particles();
   EXPECT_EQ(sim.contact_count(), 0u);
   // The contact starts and ends between steps: an O((Δt/T)²) ≈ 4e-5 energy error.
-  EXPECT_NEAR(sim.ledger().kinetic() / E0, 1.0, 1e-4);
+  EXPECT_NEAR(sim.ledger().E_k() / E0, 1.0, 1e-4);
   // Momentum stays zero: the pair forces are exactly opposite.
   EXPECT_EQ(p.v[0].x + p.v[1].x, 0.0);
   EXPECT_EQ(p.v[0].y + p.v[1].y, 0.0);

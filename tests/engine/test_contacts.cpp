@@ -116,7 +116,7 @@ TEST(Contacts, SetModelReDerivesParamsAndKeepsHistory) {
     ++checked;
   });
   EXPECT_EQ(checked, before.size());
-  EXPECT_EQ(sim.ledger().model_change, 0.0);  // β alone changes no stored energy
+  EXPECT_EQ(sim.ledger().W_model, 0.0);  // β alone changes no stored energy
   sim.step(100);
   EXPECT_LT(sim.ledger().balance_error(), 0.02);
 }

@@ -78,8 +78,8 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   EXPECT_TRUE(testing::identical(a.snap, b.snap));
   EXPECT_EQ(a.wall_force, b.wall_force);
   EXPECT_EQ(a.wall_pos, b.wall_pos);
-  EXPECT_EQ(a.ledger.boundary_work, b.ledger.boundary_work);
-  EXPECT_EQ(a.ledger.local_damping, b.ledger.local_damping);
+  EXPECT_EQ(a.ledger.W, b.ledger.W);
+  EXPECT_EQ(a.ledger.D_damp, b.ledger.D_damp);
   EXPECT_EQ(a.ledger.elastic.total(), b.ledger.elastic.total());
 }
 
@@ -95,7 +95,7 @@ TEST(Determinism, LedgerOnOrOffGivesTheSameTrajectory) {
   const Outcome off = scenario(2, false, 20);
   EXPECT_TRUE(testing::identical(on.snap, off.snap));
   EXPECT_EQ(on.wall_pos, off.wall_pos);
-  EXPECT_EQ(off.ledger.local_damping, 0.0);  // it really was off
+  EXPECT_EQ(off.ledger.D_damp, 0.0);  // it really was off
 }
 
 TEST(Determinism, UndampedStepsGiveTheSameTrajectoryWithTheLedgerOnOrOff) {

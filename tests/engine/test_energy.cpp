@@ -30,12 +30,12 @@ TEST(Energy, BouncingAssemblyConservesEnergyWithoutDissipation) {
   cfg.model.beta = 0.0;
   cfg.local_damping = 0.0;
   Simulation sim(std::move(ps), box, cfg);
-  const double E0 = sim.ledger().kinetic() + sim.ledger().elastic.total();
+  const double E0 = sim.ledger().E_k() + sim.ledger().elastic.total();
   double worst = 0.0;
   std::size_t contacts_seen = 0;
   for (int s = 0; s < 40; ++s) {
     sim.step(50);
-    const double E = sim.ledger().kinetic() + sim.ledger().elastic.total();
+    const double E = sim.ledger().E_k() + sim.ledger().elastic.total();
     worst = std::max(worst, std::abs(E - E0) / E0);
     contacts_seen += sim.contact_count() + sim.wall_contact_count();
   }
@@ -68,21 +68,21 @@ TEST(Energy, BalanceClosesInACompressionWithAllMechanisms) {
     sim.set_wall_velocity(static_cast<WallId>(w), (w % 2 ? -1.0 : 1.0) * 1e-5);
   sim.step(400);  // 3 % strain per axis
   const EnergyLedger& e = sim.ledger();
-  EXPECT_GT(e.boundary_work, 0.0);
+  EXPECT_GT(e.W, 0.0);
   // Every mechanism did something.
-  EXPECT_GT(e.plastic_sliding, 0.0);
-  EXPECT_GT(e.plastic_rolling, 0.0);
-  EXPECT_GT(e.plastic_twisting, 0.0);
-  EXPECT_GT(e.viscous, 0.0);
-  EXPECT_GT(e.local_damping, 0.0);
-  EXPECT_GT(e.elastic.rolling, 0.0);
-  EXPECT_GT(e.elastic.twisting, 0.0);
+  EXPECT_GT(e.dissipated.D_s, 0.0);
+  EXPECT_GT(e.dissipated.D_r, 0.0);
+  EXPECT_GT(e.dissipated.D_t, 0.0);
+  EXPECT_GT(e.dissipated.D_visc, 0.0);
+  EXPECT_GT(e.D_damp, 0.0);
+  EXPECT_GT(e.elastic.E_r, 0.0);
+  EXPECT_GT(e.elastic.E_t, 0.0);
   EXPECT_LT(e.balance_error(), 0.01);
   RecordProperty("balance_error", std::to_string(e.balance_error()));
   std::printf("W=%.4e dEe=%.4e Dp=%.4e (s %.3e r %.3e t %.3e) Dd=%.4e Dv=%.4e dEk=%.4e err=%.3e\n",
-              e.boundary_work, e.elastic.total() - e.elastic_start, e.plastic(),
-              e.plastic_sliding, e.plastic_rolling, e.plastic_twisting, e.local_damping,
-              e.viscous, e.kinetic() - e.kinetic_start, e.balance_error());
+              e.W, e.elastic.total() - e.E_e_start, e.D_p(),
+              e.dissipated.D_s, e.dissipated.D_r, e.dissipated.D_t, e.D_damp,
+              e.dissipated.D_visc, e.E_k() - e.E_k_start, e.balance_error());
 }
 
 }  // namespace

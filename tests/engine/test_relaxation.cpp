@@ -77,7 +77,7 @@ TEST(Fire, MixesTheVelocityTowardsTheForce) {
   // the kinetic energy it removed is booked as damping: the balance closes as well as that of
   // the plain step (velocity Verlet's own error)
   const EnergyLedger& L = fired.ledger();
-  EXPECT_GT(L.local_damping, 0.0);
+  EXPECT_GT(L.D_damp, 0.0);
   EXPECT_NEAR(L.residual(), plain.ledger().residual(), 1e-3 * std::abs(plain.ledger().residual()) + 1e-30);
 }
 
