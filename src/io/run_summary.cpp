@@ -58,6 +58,7 @@ std::span<const Field<UniformitySummary>> fields_of<UniformitySummary>() {
   using S = UniformitySummary;
   static const Field<S> f[] = {
       {"radius_m", &S::radius_m},
+      {"particles_per_sphere", &S::particles_per_sphere},
       {"void_ratios", &S::void_ratios},
       {"mean_void_ratio", &S::mean_void_ratio},
       {"max_relative_deviation", &S::max_relative_deviation},

@@ -36,6 +36,7 @@ struct StageSummary {
 // The uniformity check after isotropic compression (docs/measurements.md, "Uniformity check").
 struct UniformitySummary {
   double radius_m = kNaN;                // radius of the measurement spheres [m]
+  double particles_per_sphere = kNaN;    // particles a sphere holds at that radius [-]
   std::vector<double> void_ratios;       // void ratio in each sphere [-]
   double mean_void_ratio = kNaN;         // [-]
   double max_relative_deviation = kNaN;  // max |e_k − mean| / mean [-]

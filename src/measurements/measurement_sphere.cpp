@@ -108,13 +108,20 @@ UniformityCheck uniformity_check(const WallBox& box, std::span<const Vec3> posit
   const double v_meas = options.particles_per_sphere * mean_particle_volume / solid_fraction;
   UniformityCheck out;
   out.radius_m = std::cbrt(v_meas / kFourThirdsPi);
-  const double half_min_side =
-      0.5 * std::min({box.length_m(0), box.length_m(1), box.length_m(2)});
-  if (out.radius_m > half_min_side) {
-    out.radius_m = half_min_side;
-    out.radius_capped = true;
-  }
+  // The radius follows the sample: along each axis k, n_k centres spread over L_k − 2R stay at
+  // least R apart when R ≤ L_k/(n_k + 1) (for n_k = 1: the sphere fits, R ≤ L_k/2). A small
+  // sample thus gets smaller spheres that still measure sphere_count distinct regions.
   const std::array<std::size_t, 3> n = lattice_counts(options.sphere_count, box);
+  for (int k = 0; k < 3; ++k) {
+    const double r_max = box.length_m(k) / static_cast<double>(n[static_cast<std::size_t>(k)] + 1);
+    if (out.radius_m > r_max) {
+      out.radius_m = r_max;
+      out.radius_capped = true;
+    }
+  }
+  // particles held = V_meas φ / V̄_p
+  out.particles_per_sphere =
+      kFourThirdsPi * out.radius_m * out.radius_m * out.radius_m * solid_fraction / mean_particle_volume;
   // Centre coordinate i of n along axis k: spread from lo + R to hi − R (the middle if n = 1).
   const auto coordinate = [&](int k, std::size_t i) {
     const std::size_t nk = n[static_cast<std::size_t>(k)];

@@ -40,9 +40,10 @@ struct UniformityOptions {
   double tolerance = 0.10;                   // allowed |e_k − ē| / ē
 };
 struct UniformityCheck {
-  double radius_m = 0.0;           // radius used (may be capped by the box, see radius_capped)
-  bool radius_capped = false;      // the target radius did not fit in the box: half its
-                                   // smallest side was used instead
+  double radius_m = 0.0;           // radius used (may be capped, see radius_capped)
+  bool radius_capped = false;      // the target radius was too large for the sample: the
+                                   // largest radius that keeps the spheres distinct was used
+  double particles_per_sphere = 0.0;  // particles a sphere holds at radius_m (V_meas φ / V̄_p)
   std::vector<Vec3> centres;       // sphere centres [m]
   std::vector<double> void_ratios; // void ratio in each sphere
   double mean_void_ratio = 0.0;    // ē (arithmetic mean of the spheres' void ratios)
@@ -50,8 +51,10 @@ struct UniformityCheck {
   bool pass = false;               // max_relative_deviation <= tolerance
 };
 // Radius from the target count: V_meas = n_target · V̄_p / φ (V̄_p mean particle volume,
-// φ = V_solids / V_box the box's solid fraction), R = (3 V_meas / 4π)^(1/3). Centres on a
-// regular nx × ny × nz lattice over the positions where the sphere is fully inside the box.
+// φ = V_solids / V_box the box's solid fraction), R = (3 V_meas / 4π)^(1/3), capped at
+// min_k L_k/(n_k + 1) so that neighbouring centres stay at least R apart (a small sample gets
+// smaller spheres, not copies of one). Centres on a regular nx × ny × nz lattice over the
+// positions where the sphere is fully inside the box.
 UniformityCheck uniformity_check(const WallBox& box, std::span<const Vec3> positions,
                                  std::span<const double> radii_m,
                                  const UniformityOptions& options = {});

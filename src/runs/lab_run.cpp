@@ -198,6 +198,7 @@ std::vector<io::StageSummary> stage_summaries(const std::vector<StageReport>& re
 io::UniformitySummary uniformity_summary(const measurements::UniformityCheck& u) {
   io::UniformitySummary o;
   o.radius_m = u.radius_m;
+  o.particles_per_sphere = u.particles_per_sphere;
   o.void_ratios = u.void_ratios;
   o.mean_void_ratio = u.mean_void_ratio;
   o.max_relative_deviation = u.max_relative_deviation;

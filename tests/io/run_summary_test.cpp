@@ -69,6 +69,7 @@ RunSummary full_summary() {
   s.stages = {layer, alternation, shear};
   UniformitySummary u;
   u.radius_m = 1.02e-3;
+  u.particles_per_sphere = 690.5;
   u.void_ratios = {0.61, 0.63, std::nan("")};
   u.mean_void_ratio = 0.62;
   u.max_relative_deviation = 0.016;

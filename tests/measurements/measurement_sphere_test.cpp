@@ -177,8 +177,12 @@ TEST(UniformityCheck, UniformLatticePassesAndLayeredFails) {
   EXPECT_GT(v.max_relative_deviation, 0.3);
 }
 
-TEST(UniformityCheck, RadiusCappedByTheBox) {
-  // 800 particles per sphere in a box of 8000: the target sphere does not fit in 20a × 20a.
+TEST(UniformityCheck, SmallSampleShrinksTheSpheresSoTheyMeasureTwentyRegions) {
+  // 800 particles per sphere in a sample of 2000: the paper's sphere would be half the box
+  // (R = 10a in 20a × 20a), so the spheres of one lattice column would all sit on one centre and
+  // measure the same region. The radius follows the sample instead: at most L_k/(n_k + 1) along
+  // each axis of the n_x × n_y × n_z lattice (2 × 2 × 5 here), so neighbouring centres are at
+  // least one radius apart.
   const double a = 1e-4;
   std::vector<Vec3> pos;
   std::vector<double> rad;
@@ -186,5 +190,20 @@ TEST(UniformityCheck, RadiusCappedByTheBox) {
   const WallBox box{{0.0, 0.0, 0.0}, {20 * a, 20 * a, 40 * a}};
   const UniformityCheck u = uniformity_check(box, pos, rad, {});
   EXPECT_TRUE(u.radius_capped);
-  EXPECT_NEAR(u.radius_m, 10 * a, 1e-15);
+  EXPECT_NEAR(u.radius_m, 20 * a / 3.0, 1e-15);
+  ASSERT_EQ(u.centres.size(), 20u);
+  for (std::size_t i = 0; i < u.centres.size(); ++i)
+    for (std::size_t j = i + 1; j < u.centres.size(); ++j)
+      EXPECT_GE(norm(u.centres[i] - u.centres[j]), u.radius_m * (1 - 1e-12)) << i << " " << j;
+  // The particles a sphere holds, from its volume and the box's solid fraction.
+  const double phi = static_cast<double>(pos.size()) * (4.0 / 3.0) * pi * a * a * a / box.volume_m3();
+  EXPECT_NEAR(u.particles_per_sphere,
+              (4.0 / 3.0) * pi * std::pow(u.radius_m, 3) * phi / ((4.0 / 3.0) * pi * a * a * a),
+              1e-9);
+  EXPECT_LT(u.particles_per_sphere, 800.0);
+  for (const Vec3& c : u.centres)  // every sphere fully inside the box
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(c[k] - u.radius_m, box.lo[k] - 1e-15);
+      EXPECT_LE(c[k] + u.radius_m, box.hi[k] + 1e-15);
+    }
 }
