@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/stage_names.hpp"
+#include "lab/compaction_progress.hpp"
 #include "lab/placement.hpp"
 #include "lab/psd.hpp"
 #include "lab/stages.hpp"
@@ -37,6 +38,8 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
   const std::int64_t chunk = 20;
   double window_start_pos = start;
   std::int64_t window_steps = 0;
+  double advance_per_step = NAN;  // the wall's recent advance [m/step], for the progress line
+  std::int64_t steps_done = 0;
   sim.set_affine_axis(2);  // the whole assembly compressed with the wall (quasi-static)
   while (true) {
     const double top = sim.wall(WallId::z_hi).position;
@@ -49,6 +52,10 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
     sim.set_wall_servo(WallId::z_hi, max_stress, walls::ServoSettings{relaxation, v_cap, true});
     s.advance(stage, chunk);
     window_steps += chunk;
+    steps_done += chunk;
+    // moving average over about ten chunks of the wall's advance per step
+    const double advance = (top - sim.wall(WallId::z_hi).position) / static_cast<double>(chunk);
+    advance_per_step = std::isnan(advance_per_step) ? advance : 0.9 * advance_per_step + 0.1 * advance;
     if (window_steps >= window) {
       const double moved = window_start_pos - sim.wall(WallId::z_hi).position;
       // Jammed: pressing at nearly the cap, the wall advances at less than 1 % of its free
@@ -63,7 +70,9 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
       window_steps = 0;
     }
     if (s.on_progress)
-      s.on_progress(stage, (start - sim.wall(WallId::z_hi).position) / (start - target),
+      s.on_progress(stage,
+                    compaction_fraction(steps_done, sim.wall(WallId::z_hi).position - target,
+                                        advance_per_step),
                     fmt::format("compacting: top wall at {:.4f} mm, target {:.4f} mm, "
                                 "{:.1f} kPa",
                                 sim.wall(WallId::z_hi).position * 1e3, target * 1e3,
