@@ -180,6 +180,21 @@ std::string fnv1a_hex(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
+// Two runs with the same resolved config (and the same starting state) are one test run twice:
+// both would enter every fit, the report and the trend checks. Refused, naming both.
+void refuse_repeated_runs(const CampaignSpec& spec) {
+  std::map<std::string, const CampaignRun*> seen;
+  for (const auto& r : spec.runs) {
+    const std::string identity = r.lab.resolved.to_toml("") + "\nfrom_state = " + r.from_state;
+    const auto [it, fresh] = seen.emplace(identity, &r);
+    if (!fresh)
+      throw Error(fmt::format("{}: runs '{}' and '{}' have the same config, so one test would run "
+                              "twice and count twice in the fits and the report; remove one of "
+                              "them or make them differ in a key",
+                              spec.file, it->second->name, r.name));
+  }
+}
+
 }  // namespace
 
 std::string run_name_label(const std::string& key, const toml::node& v) {
@@ -362,6 +377,7 @@ CampaignSpec read_campaign_text(const std::string& text, const std::string& file
     }
     spec.runs.push_back(std::move(r));
   }
+  refuse_repeated_runs(spec);
   spec.varied_keys.assign(keys.begin(), keys.end());
   std::sort(spec.varied_keys.begin(), spec.varied_keys.end(), label_less);
   return spec;

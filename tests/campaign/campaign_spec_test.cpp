@@ -222,3 +222,33 @@ TEST(CampaignSpec, RunNameLabelsAreReadable) {
   EXPECT_EQ(gp::run_name_label("model.twisting", toml::value<bool>(false)), "notwist");
   EXPECT_EQ(gp::run_name_label("engine.local_damping", toml::value<double>(0.5)), "local_damping0.5");
 }
+
+// A variant that repeats a run of the matrix (same resolved config) would be run twice and
+// counted twice in every fit, the report and the trend checks: it is refused, naming both.
+TEST(CampaignSpec, TwoRunsWithTheSameConfigAreRefused) {
+  const std::string repeated = R"(
+[campaign]
+name = "dup"
+[base.assembly]
+n_particles = 300
+[matrix]
+"model.beta" = [0.2, 0.3]
+[[variant]]
+name = "crush_default"
+set = { "model.beta" = 0.2, "model.zeta_c" = 2.1 }
+)";
+  const std::string e = error_of(repeated);
+  EXPECT_NE(e.find("'beta0.2'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'crush_default'"), std::string::npos) << e;
+  EXPECT_NE(e.find("same config"), std::string::npos) << e;
+  // The same variant with a ζ_c of its own is a new run.
+  std::string distinct = repeated;
+  distinct.replace(distinct.find("2.1"), 3, "4.0");
+  EXPECT_EQ(error_of(distinct), "");
+}
+
+// The shipped study repeats no run.
+TEST(CampaignSpec, PaperStudyHasNoRepeatedRun) {
+  const std::string dir = std::string(GRANLAB_SOURCE_DIR) + "/examples";
+  EXPECT_NO_THROW(gp::read_campaign_file(dir + "/paper_study.toml"));
+}
