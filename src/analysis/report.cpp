@@ -33,7 +33,7 @@ std::string target_void_ratio(const RunInfo& r) {
 
 std::string friction_table(const std::vector<RunInfo>& runs) {
   std::string md =
-      "## Runs: void ratio before shearing, friction angles (virtual-lab.md §5, Fig. 14)\n\n"
+      "## Runs: void ratio before shearing, friction angles (docs/measurements.md, \"Strength window\"; Fig. 14)\n\n"
       "| run | test | sample | β | ζ_c | variant | σ3 [kPa] | e target | e before shear | "
       "peak φ [°] | ε1 at peak | residual φ [°] |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -64,10 +64,10 @@ std::string friction_table(const std::vector<RunInfo>& runs) {
 std::string write_report(const std::vector<RunInfo>& runs, const std::string& runs_dir,
                          const std::string& out_dir, const std::vector<FigureNote>& figures) {
   std::string md = "# granlab figure report\n\n";
-  md += fmt::format("Runs: {} run folders under `{}`. Definitions: docs/figures.md; "
-                    "spec: shared/spec/virtual-lab.md §5, shared/spec/figures.md.\n\n",
+  md += fmt::format("Runs: {} run folders under `{}`. Definitions: docs/figures.md and "
+                    "docs/measurements.md, \"Strength and critical state\".\n\n",
                     runs.size(), runs_dir);
-  md += "## Critical-state lines (virtual-lab.md §5, Fig. 16)\n\n"
+  md += "## Critical-state lines (docs/figures.md, \"Critical-state lines\"; Fig. 16)\n\n"
         "e_cs = Γ − λ log10(p / 1 kPa), least squares over the runs of one test kind and one β "
         "(standard model, common ζ_c; final window: the last 5 % of axial strain).\n\n"
         "| test | β | runs | σ3 values | Γ | λ | R² |\n|---|---|---|---|---|---|---|\n";
@@ -85,7 +85,7 @@ std::string write_report(const std::vector<RunInfo>& runs, const std::string& ru
                                  f.beta, f.points, f.sigma3_values);
   md += '\n';
   md += friction_table(runs);
-  md += "\n## Qualitative trends of figures.md, computed\n\n"
+  md += "\n## The paper's qualitative trends (docs/figures.md), computed\n\n"
         "| trend | computed as | result | evidence |\n|---|---|---|---|\n";
   for (const auto& c : trend_checks(runs))
     md += fmt::format("| {} | {} | **{}** | {} |\n", c.claim, c.definition, c.verdict, c.evidence);
