@@ -225,14 +225,23 @@ std::vector<TrendCheck> trend_checks(const std::vector<RunInfo>& runs) {
                    Dv = t.numbers("D_visc").back(), W = t.numbers("W").back();
       if (!(W > 0.0)) continue;
       ++n;
-      if (Ds >= std::max({Dr, Dt, Dd})) ++most;
-      if (Dd <= std::min({Ds, Dr, Dt})) ++least;
+      // The plastic mechanisms the run has: rolling and twisting only with β > 0 and the
+      // resistance on (at β = 0 their caps are zero, so D_r = D_t = 0 by construction and say
+      // nothing of how much the damping dissipates).
+      const bool shaped = r.run->beta > 0.0;
+      std::vector<double> plastic{Ds};
+      if (shaped && r.run->rolling) plastic.push_back(Dr);
+      if (shaped && r.run->twisting) plastic.push_back(Dt);
+      if (Ds >= std::max(*std::max_element(plastic.begin(), plastic.end()), Dd)) ++most;
+      if (Dd <= *std::min_element(plastic.begin(), plastic.end())) ++least;
       if ((Ds + Dr + Dt + Dd + Dv) / W > 0.9) ++nearly;
     }
     auto v = [n](std::size_t ok) { return n == 0 ? "n/a" : (ok == n ? "yes" : (ok == 0 ? "no" : "partly")); };
-    out.push_back({"tangential sliding dissipates the most", "D_s ≥ D_r, D_t, D_damp at the end",
+    out.push_back({"tangential sliding dissipates the most",
+                   "D_s ≥ D_r, D_t, D_damp at the end (D_r, D_t where β > 0)",
                    v(most), fmt::format("{} of {} runs", most, n)});
-    out.push_back({"local damping dissipates the least", "D_damp ≤ D_s, D_r, D_t at the end",
+    out.push_back({"local damping dissipates the least",
+                   "D_damp ≤ D_s, D_r, D_t at the end (D_r, D_t where β > 0)",
                    v(least), fmt::format("{} of {} runs", least, n)});
     out.push_back({"nearly all boundary work dissipated at the end", "D_total / W > 0.9 at the end",
                    v(nearly), fmt::format("{} of {} runs", nearly, n)});

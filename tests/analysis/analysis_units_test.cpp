@@ -174,3 +174,37 @@ TEST(Trends, MonotoneCheck) {
   EXPECT_NE(m.evidence.find("not: b"), std::string::npos);
   EXPECT_EQ(monotone_check("c", "d", {{"a", {0.1}, {1.0}}}, true).verdict, "n/a");
 }
+
+// The energy trends compare local damping only with the plastic mechanisms a run has: at β = 0
+// the rolling and twisting caps are zero, so D_r = D_t = 0 by construction and a damping of
+// 5 % of the sliding is still "the least".
+TEST(Trends, DampingLeastAmongTheMechanismsTheRunHas) {
+  auto run = [](double beta, double Dr, double Dt) {
+    RunInfo r;
+    r.name = "r" + std::to_string(beta);
+    r.test = "ctc";
+    r.sample = "dense";
+    r.beta = beta;
+    r.zeta_c = 2.1;
+    r.sigma3_Pa = 100e3;
+    r.shear.columns = {"eps_1", "phi_m_deg", "q", "p", "e", "CN", "D_s", "D_r", "D_t",
+                       "D_damp", "D_visc", "W"};
+    const std::string dr = std::to_string(Dr), dt = std::to_string(Dt);
+    r.shear.rows = {{"0", "0", "0", "1e5", "0.6", "4.5", "0", "0", "0", "0", "0", "0"},
+                    {"0.3", "30", "2e5", "1.6e5", "0.7", "4.0", "100", dr, dt, "5", "1", "120"}};
+    return r;
+  };
+  auto verdict = [](const std::vector<RunInfo>& runs, const std::string& claim) {
+    for (const auto& t : trend_checks(runs))
+      if (t.claim == claim) return t.verdict;
+    return std::string("missing");
+  };
+  const std::vector<RunInfo> frictionless_shape{run(0.0, 0.0, 0.0)};
+  EXPECT_EQ(verdict(frictionless_shape, "local damping dissipates the least"), "yes");
+  EXPECT_EQ(verdict(frictionless_shape, "tangential sliding dissipates the most"), "yes");
+  // With β > 0 the rolling and twisting terms count: damping above them is not the least.
+  const std::vector<RunInfo> shaped{run(0.3, 2.0, 3.0)};
+  EXPECT_EQ(verdict(shaped, "local damping dissipates the least"), "no");
+  const std::vector<RunInfo> shaped_ok{run(0.3, 20.0, 8.0)};
+  EXPECT_EQ(verdict(shaped_ok, "local damping dissipates the least"), "yes");
+}
