@@ -15,7 +15,8 @@ endif()
 
 option(GRANLAB_WERROR "Treat warnings as errors" ON)
 option(GRANLAB_TESTS "Build the test suite" ON)
-option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: AVX packs of four contacts in the force loop)" ON)
+option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: the force loop's packs of 4 lanes with AVX, 8 with AVX-512)" ON)
+set(GRANLAB_PACK_WIDTH "" CACHE STRING "Lanes per pack in the force loop: 1, 4 or 8 (empty: the widest register of the target)")
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
@@ -34,6 +35,12 @@ target_compile_options(granlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 add_library(granlab_codegen INTERFACE)
 if(GRANLAB_NATIVE)
   target_compile_options(granlab_codegen INTERFACE -march=native)
+endif()
+if(GRANLAB_PACK_WIDTH)
+  if(NOT GRANLAB_PACK_WIDTH MATCHES "^(1|4|8)$")
+    message(FATAL_ERROR "GRANLAB_PACK_WIDTH = ${GRANLAB_PACK_WIDTH}: allowed are 1, 4, 8 or empty")
+  endif()
+  target_compile_definitions(granlab_codegen INTERFACE GRANLAB_PACK_WIDTH=${GRANLAB_PACK_WIDTH})
 endif()
 # No floating-point contraction: results must not depend on the compiler's FMA choices.
 target_compile_options(granlab_codegen INTERFACE -ffp-contract=off)
@@ -69,7 +76,7 @@ granlab_module(io DEPS granlab_core granlab_contact fmt::fmt PkgConfig::TOMLPP
                nlohmann_json::nlohmann_json)
 granlab_module(neighbour DEPS granlab_core OpenMP::OpenMP_CXX)
 granlab_module(walls DEPS granlab_core)
-granlab_module(integration DEPS granlab_core OpenMP::OpenMP_CXX)
+granlab_module(integration DEPS granlab_core)
 granlab_module(measurements DEPS granlab_core)
 granlab_module(engine DEPS granlab_core granlab_contact granlab_neighbour granlab_walls
                granlab_integration OpenMP::OpenMP_CXX)

@@ -17,7 +17,7 @@
 namespace granlab::contact {
 
 // Every function below is written once on a lane type S (core/lanes.hpp): S = double is one
-// contact — the law as it reads — and a pack (core/pack4.hpp) evaluates several contacts at
+// contact — the law as it reads — and a pack (core/pack.hpp) evaluates several contacts at
 // once with the same IEEE operations per lane, i.e. the same bits as one at a time. Branches
 // are per-lane selections: select(m, a, b); any_lane only skips work that no lane needs.
 

@@ -26,6 +26,29 @@ struct BasicContactParams {
 };
 using ContactParams = BasicContactParams<double>;
 
+// The parameters the law reads, each named once, by how often it reads them: the springs and
+// their limits at every step (for_each_spring_param), the dashpots only when a contact has
+// them (for_each_dashpot_param). r̄ and R are never read by the law (they only derive the
+// others). Each field is given to f as an accessor, field(p) → p.<name>, for any struct that
+// has the names (BasicContactParams<S> of any lane type, or a table's hot copy of the springs).
+template <class F>
+[[gnu::always_inline]] inline void for_each_spring_param(F&& f) {
+  f([](auto& p) -> auto& { return p.K_n; });
+  f([](auto& p) -> auto& { return p.K_s; });
+  f([](auto& p) -> auto& { return p.K_r; });
+  f([](auto& p) -> auto& { return p.K_t; });
+  f([](auto& p) -> auto& { return p.mu; });
+  f([](auto& p) -> auto& { return p.roll_cap_per_Fn; });
+  f([](auto& p) -> auto& { return p.twist_cap_per_Fn; });
+}
+template <class F>
+[[gnu::always_inline]] inline void for_each_dashpot_param(F&& f) {
+  f([](auto& p) -> auto& { return p.c_n; });
+  f([](auto& p) -> auto& { return p.c_s; });
+  f([](auto& p) -> auto& { return p.c_r; });
+  f([](auto& p) -> auto& { return p.c_t; });
+}
+
 // Sphere–sphere contact between radii r_i and r_j [m] (Table 1, Eqs. 34–35).
 ContactParams sphere_sphere_params(const ModelParams& m, double r_i, double r_j);
 

@@ -1,6 +1,6 @@
 #pragma once
 // Lanes: one formula, evaluated for one contact (double) or for several at once (a SIMD pack,
-// core/pack4.hpp). Code written on a lane type S uses VecOf<S>, MaskOf<S> and the shims below
+// core/pack.hpp). Code written on a lane type S uses VecOf<S>, MaskOf<S> and the shims below
 // instead of `if`: select(m, a, b) for a per-lane choice, any_lane/all_lanes to skip work no
 // lane needs, for_each_lane for rare per-lane fallbacks. For S = double the shims are the plain
 // scalar operations, so the scalar instantiation is exactly the scalar code; a pack applies the
@@ -40,7 +40,7 @@ using ScalarOf = typename ScalarOfVec<V>::type;
 
 // --- the shims ---------------------------------------------------------------------------------
 // Each forwards to LaneOps<T> (values) or MaskOps<M> (masks), specialised below for one lane
-// and in core/pack4.hpp for packs: the choice is made where a formula is instantiated, so the
+// and in core/pack.hpp for packs: the choice is made where a formula is instantiated, so the
 // law can be written before the pack type is known.
 template <class T>
 struct LaneOps;

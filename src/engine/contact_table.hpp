@@ -45,16 +45,18 @@ struct ContactRecord {
   }
 };
 
-// The parameters the law reads at every step of a pair without dashpots (and c_n), in one
-// cache line: a mirror of part of its ContactParams (PairTable::set_params keeps both). The
-// rest (r̄, R, c_s, c_r, c_t) is read where a contact forms, is measured, or has dashpots.
+// The springs and limits the law reads at every step (contact::for_each_spring_param), in one
+// cache line: a hot copy of part of a pair's ContactParams (PairTable::set_params keeps both).
+// The rest (r̄, R, the dashpots) is read where a contact forms, is measured, or has dashpots.
 struct alignas(64) HotParams {
   double K_n = 0.0, K_s = 0.0, K_r = 0.0, K_t = 0.0;  // [N/m], [N/m], [N m/rad], [N m/rad]
   double mu = 0.0, roll_cap_per_Fn = 0.0, twist_cap_per_Fn = 0.0;  // [-], [m], [m]
-  double c_n = 0.0;  // [N s/m]
 };
+static_assert(sizeof(HotParams) == 64);
 inline HotParams hot_params(const contact::ContactParams& p) {
-  return {p.K_n, p.K_s, p.K_r, p.K_t, p.mu, p.roll_cap_per_Fn, p.twist_cap_per_Fn, p.c_n};
+  HotParams h;
+  contact::for_each_spring_param([&](auto field) { field(h) = field(p); });
+  return h;
 }
 
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];

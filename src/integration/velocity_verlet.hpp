@@ -5,16 +5,13 @@
 // which, with the forces evaluated after the drift from the half-step velocities, is the
 // leap-frog scheme of PFC / LAMMPS `fix nve/sphere` written with velocities at whole steps.
 
-#include <cstddef>
-#include <span>
-
 #include "core/box.hpp"
 #include "core/vec3.hpp"
 
 namespace granlab::integration {
 
 // One particle: v += F / m · h and ω += M / I · h (F, M including any damping) [SI]. The
-// engine's fused passes and the array versions below all go through these two.
+// engine's fused per-particle passes (engine/step.cpp) go through these two.
 inline void kick_one(Vec3& v, Vec3& w, const Vec3& force, const Vec3& torque, double inv_mass,
                      double inv_inertia, double h) {
   v += force * (inv_mass * h);
@@ -27,14 +24,5 @@ inline void drift_one(Vec3& x, const Vec3& v, double dt, const Box& box) {
   for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
   x = p;
 }
-
-// v += (F + F_d) / m · h and ω += (M + M_d) / I · h for every particle (h = Δt/2) [SI].
-void kick(std::span<Vec3> v, std::span<Vec3> w, std::span<const Vec3> force,
-          std::span<const Vec3> damping_force, std::span<const Vec3> torque,
-          std::span<const Vec3> damping_torque, std::span<const double> inv_mass,
-          std::span<const double> inv_inertia, double h);
-
-// x += v Δt, wrapped into the box on periodic axes.
-void drift(std::span<Vec3> x, std::span<const Vec3> v, double dt, const Box& box);
 
 }  // namespace granlab::integration

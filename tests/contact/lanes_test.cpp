@@ -1,4 +1,5 @@
-// The law on packs of four contacts (core/pack4.hpp, contact/pack4.hpp) gives every lane the
+// The law on packs of W contacts (core/pack.hpp, contact/pack.hpp), for every width a build can
+// use (4 and 8: both compile on any target), gives every lane the
 // same bits as the one-contact law: over many steps of random contacts that reach every branch
 // (new contacts, sliding, rolling and twisting limits, dashpots, a normal turning by more than
 // 90°, spins above the Taylor range, lanes whose springs are off), with the ledger on and off.
@@ -9,9 +10,9 @@
 #include <random>
 
 #include "contact/law.hpp"
-#include "contact/pack4.hpp"
+#include "contact/pack.hpp"
 #include "contact/params.hpp"
-#include "core/pack4.hpp"
+#include "core/pack.hpp"
 
 using namespace granlab;
 using namespace granlab::contact;
@@ -23,25 +24,45 @@ bool same_bits(const Vec3& a, const Vec3& b) {
   return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
 }
 
-TEST(Pack4, PrimitivesMatchTheScalarOperations) {
-  const double v[] = {2.0, -0.0, 1e-300, -3.5, 0.0, 7.25, -1e10, 0.5};
-  for (int o = 0; o < 4; ++o) {
-    const Pack4 a(v[o], v[o + 1], v[o + 2], v[o + 3]);
-    const Pack4 b(v[7 - o], v[6 - o], v[5 - o], v[4 - o]);
-    const Pack4 s = lane_sqrt(lane_abs(a)), c = lane_copysign(a, b), mx = lane_max(a, b);
-    const Pack4 q = a / b, sel = select(a < b, a, b);
-    for (int l = 0; l < 4; ++l) {
+template <int W>
+Pack<W> pack_of(const double* v, int offset, int stride) {
+  return Pack<W>::from_lanes([&](int l) { return v[(offset + stride * l + 64) % 16]; });
+}
+
+template <int W>
+void expect_primitives_match_the_scalar_operations() {
+  const double v[16] = {2.0, -0.0, 1e-300, -3.5, 0.0, 7.25, -1e10, 0.5,
+                        3.0, -2.0, 1e300, -1e-300, 4.0, 0.25, -7.0, 1.0};
+  for (int o = 0; o < 16; ++o) {
+    const Pack<W> a = pack_of<W>(v, o, 1), b = pack_of<W>(v, 15 - o, -1);
+    const Pack<W> s = lane_sqrt(lane_abs(a)), c = lane_copysign(a, b), mx = lane_max(a, b);
+    const Pack<W> q = a / b, sel = select(a < b, a, b);
+    const int bits = (a < b).bits();
+    for (int l = 0; l < W; ++l) {
       EXPECT_TRUE(same_bits(s[l], std::sqrt(std::abs(a[l]))));
       EXPECT_TRUE(same_bits(c[l], std::copysign(a[l], b[l])));
       EXPECT_TRUE(same_bits(mx[l], std::max(a[l], b[l])));
       EXPECT_TRUE(same_bits(q[l], a[l] / b[l]));
       EXPECT_TRUE(same_bits(sel[l], a[l] < b[l] ? a[l] : b[l]));
+      EXPECT_EQ((bits >> l) & 1, a[l] < b[l] ? 1 : 0);
+      EXPECT_EQ((a < b)[l], a[l] < b[l]);
     }
   }
-  EXPECT_TRUE(any_lane(Pack4(0, 0, 1, 0) > 0.5));
-  EXPECT_FALSE(any_lane(Pack4(0, 0, 0, 0) > 0.5));
-  EXPECT_TRUE(all_lanes(Pack4(1, 1, 1, 1) > 0.5));
-  EXPECT_FALSE(all_lanes(Pack4(1, 0, 1, 1) > 0.5));
+  const auto one_hot = Pack<W>::from_lanes([](int l) { return l == W - 2 ? 1.0 : 0.0; });
+  const auto all_but_one = Pack<W>::from_lanes([](int l) { return l == 1 ? 0.0 : 1.0; });
+  EXPECT_TRUE(any_lane(one_hot > 0.5));
+  EXPECT_FALSE(any_lane(Pack<W>(0.0) > 0.5));
+  EXPECT_TRUE(all_lanes(Pack<W>(1.0) > 0.5));
+  EXPECT_FALSE(all_lanes(all_but_one > 0.5));
+  int visited = 0;
+  for_each_lane(one_hot > 0.5, [&](int l) { visited |= 1 << l; });
+  EXPECT_EQ(visited, 1 << (W - 2));
+}
+
+TEST(Pack, PrimitivesMatchTheScalarOperations4) { expect_primitives_match_the_scalar_operations<4>(); }
+TEST(Pack, PrimitivesMatchTheScalarOperations8) { expect_primitives_match_the_scalar_operations<8>(); }
+TEST(Pack, TheBuildsWidthIsOneOfTheTestedOnes) {
+  EXPECT_TRUE(kPackWidth == 1 || kPackWidth == 4 || kPackWidth == 8) << kPackWidth;
 }
 
 // Random motion of one contact for one step; some steps are deliberately extreme.
@@ -66,7 +87,8 @@ ContactMotion random_motion(std::mt19937_64& g, double dt) {
   return m;
 }
 
-void expect_lane_equal(const ContactResult& a, const BasicContactResult<Pack4>& b, int l) {
+template <int W>
+void expect_lane_equal(const ContactResult& a, const BasicContactResult<Pack<W>>& b, int l) {
   EXPECT_TRUE(same_bits(a.F_n_elastic, b.F_n_elastic[l]));
   EXPECT_TRUE(same_bits(a.F_n, b.F_n[l]));
   EXPECT_TRUE(same_bits(a.F_s, lane(b.F_s, l)));
@@ -85,7 +107,7 @@ void expect_lane_equal(const ContactResult& a, const BasicContactResult<Pack4>& 
   EXPECT_TRUE(same_bits(a.dissipated.D_visc, d.D_visc));
 }
 
-template <bool Energy, bool Dashpots>
+template <int W, bool Energy, bool Dashpots>
 void run_random_contacts(std::uint64_t seed) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -100,16 +122,18 @@ void run_random_contacts(std::uint64_t seed) {
   ModelParams no_springs = model;  // a lane with the rolling and twisting springs off
   no_springs.beta = 0.0;
   const double dt = 1e-2;
-  ContactParams params[4];
-  ContactState scalar[4], packed[4];
-  for (int l = 0; l < 4; ++l)
-    params[l] = sphere_sphere_params(l == 3 ? no_springs : model, 1e-4 * (1.0 + 0.2 * l), 1.3e-4);
-  const std::uint32_t k[4] = {0, 1, 2, 3};
-  Vec3 previous_n[4];
+  ContactParams params[W];
+  ContactState scalar[W], packed[W];
+  std::uint32_t k[W];
+  for (int l = 0; l < W; ++l) {
+    params[l] = sphere_sphere_params(l % 4 == 3 ? no_springs : model, 1e-4 * (1.0 + 0.2 * l), 1.3e-4);
+    k[l] = static_cast<std::uint32_t>(l);
+  }
+  Vec3 previous_n[W];
   int limits = 0, flips = 0;
   for (int step = 0; step < 3000; ++step) {
-    ContactMotion m[4];
-    for (int l = 0; l < 4; ++l) {
+    ContactMotion m[W];
+    for (int l = 0; l < W; ++l) {
       m[l] = random_motion(g, dt);
       if (step > 0 && u(g) < 0.6) {  // mostly a small turn of the last normal
         const Vec3 n = previous_n[l] + 0.05 * (m[l].n - previous_n[l]);
@@ -122,9 +146,9 @@ void run_random_contacts(std::uint64_t seed) {
       if (u(g) < 0.02) scalar[l] = packed[l] = ContactState{};  // a new contact
       previous_n[l] = m[l].n;
     }
-    BasicContactMotion<Pack4> mp;
-    auto pack_vec = [&](Vec3 ContactMotion::*f) { return gather4(m, k, f); };
-    auto pack_val = [&](double ContactMotion::*f) { return gather4(m, k, f); };
+    BasicContactMotion<Pack<W>> mp;
+    auto pack_vec = [&](Vec3 ContactMotion::*f) { return gather<W>(m, k, f); };
+    auto pack_val = [&](double ContactMotion::*f) { return gather<W>(m, k, f); };
     mp.n = pack_vec(&ContactMotion::n);
     mp.u_n = pack_val(&ContactMotion::u_n);
     mp.du_n = pack_val(&ContactMotion::du_n);
@@ -134,9 +158,10 @@ void run_random_contacts(std::uint64_t seed) {
     mp.arm_i = pack_val(&ContactMotion::arm_i);
     mp.arm_j = pack_val(&ContactMotion::arm_j);
     mp.dt = pack_val(&ContactMotion::dt);
-    BasicContactState<Pack4> sp = load_state4(packed, k);
-    const BasicContactResult<Pack4> rp = evaluate_as<Energy, Dashpots>(load_params4(params, k), sp, mp);
-    for (int l = 0; l < 4; ++l) {
+    BasicContactState<Pack<W>> sp = load_state<W>(packed, k);
+    const BasicContactResult<Pack<W>> rp =
+        evaluate_as<Energy, Dashpots>(load_params<W, Dashpots>(params, params, k), sp, mp);
+    for (int l = 0; l < W; ++l) {
       const ContactResult rs = evaluate_as<Energy, Dashpots>(params[l], scalar[l], m[l]);
       packed[l] = state_lane(sp, l);
       expect_lane_equal(rs, rp, l);
@@ -155,9 +180,13 @@ void run_random_contacts(std::uint64_t seed) {
   EXPECT_GT(flips, 100);    // and the reversed-normal path was taken
 }
 
-TEST(Pack4Law, SameBitsAsOneContact) { run_random_contacts<false, false>(1); }
-TEST(Pack4Law, SameBitsAsOneContactWithLedger) { run_random_contacts<true, false>(2); }
-TEST(Pack4Law, SameBitsAsOneContactWithDashpots) { run_random_contacts<false, true>(3); }
-TEST(Pack4Law, SameBitsAsOneContactWithLedgerAndDashpots) { run_random_contacts<true, true>(4); }
+TEST(Pack4Law, SameBitsAsOneContact) { run_random_contacts<4, false, false>(1); }
+TEST(Pack4Law, SameBitsAsOneContactWithLedger) { run_random_contacts<4, true, false>(2); }
+TEST(Pack4Law, SameBitsAsOneContactWithDashpots) { run_random_contacts<4, false, true>(3); }
+TEST(Pack4Law, SameBitsAsOneContactWithLedgerAndDashpots) { run_random_contacts<4, true, true>(4); }
+TEST(Pack8Law, SameBitsAsOneContact) { run_random_contacts<8, false, false>(5); }
+TEST(Pack8Law, SameBitsAsOneContactWithLedger) { run_random_contacts<8, true, false>(6); }
+TEST(Pack8Law, SameBitsAsOneContactWithDashpots) { run_random_contacts<8, false, true>(7); }
+TEST(Pack8Law, SameBitsAsOneContactWithLedgerAndDashpots) { run_random_contacts<8, true, true>(8); }
 
 }  // namespace

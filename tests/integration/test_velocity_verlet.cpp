@@ -16,17 +16,16 @@ namespace {
 // One particle on a spring of stiffness k [N/m] along x, kick–drift–force–kick.
 struct Oscillator {
   double m = 2.0, k = 50.0, I = 1.0;
-  std::vector<Vec3> x{{0.1, 0, 0}}, v{{0, 0, 0}}, w{{0, 0, 0}};
-  std::vector<Vec3> f{{-5.0, 0, 0}}, fd{{}}, t{{}}, td{{}};
-  std::vector<double> im{0.5}, ii{1.0};
+  Vec3 x{0.1, 0, 0}, v{0, 0, 0}, w{0, 0, 0};
+  Vec3 f{-5.0, 0, 0}, t{};
   Box box{{-1, -1, -1}, {1, 1, 1}, {false, false, false}};
   void step(double dt) {
-    kick(v, w, f, fd, t, td, im, ii, 0.5 * dt);
-    drift(x, v, dt, box);
-    f[0] = Vec3{-k * x[0].x, 0, 0};
-    kick(v, w, f, fd, t, td, im, ii, 0.5 * dt);
+    kick_one(v, w, f, t, 1.0 / m, 1.0 / I, 0.5 * dt);
+    drift_one(x, v, dt, box);
+    f = Vec3{-k * x.x, 0, 0};
+    kick_one(v, w, f, t, 1.0 / m, 1.0 / I, 0.5 * dt);
   }
-  double energy() const { return 0.5 * m * norm2(v[0]) + 0.5 * k * x[0].x * x[0].x; }
+  double energy() const { return 0.5 * m * norm2(v) + 0.5 * k * x.x * x.x; }
 };
 
 TEST(VelocityVerlet, HarmonicOscillatorPeriodAndEnergy) {
@@ -44,18 +43,18 @@ TEST(VelocityVerlet, HarmonicOscillatorPeriodAndEnergy) {
   }
   // Back at the start after 10 periods: the Verlet phase error is (ω dt)²/24 per radian,
   // i.e. 2π·10·(ωdt)²/24 = 2.6e-3 rad; cos of it differs from 1 by 3.4e-6.
-  EXPECT_NEAR(o.x[0].x, 0.1, 0.1 * 1e-5);
+  EXPECT_NEAR(o.x.x, 0.1, 0.1 * 1e-5);
   // Energy is not drifting, only oscillating by O((ω dt)²) = 1e-3.
   EXPECT_LT((emax - emin) / e0, 1.1e-3);
 }
 
 TEST(VelocityVerlet, DriftWrapsIntoPeriodicBox) {
-  std::vector<Vec3> x{{0.95, 0.5, -0.05}};
-  const std::vector<Vec3> v{{0.1, 0.0, -0.1}};
+  Vec3 x{0.95, 0.5, -0.05};
+  const Vec3 v{0.1, 0.0, -0.1};
   const Box box{{0, 0, -0.1}, {1, 1, 0.1}, {true, false, true}};
-  drift(x, v, 1.0, box);
-  EXPECT_NEAR(x[0].x, 0.05, 1e-15);
-  EXPECT_NEAR(x[0].z, 0.05, 1e-15);  // −0.15 wrapped by the 0.2 period
+  drift_one(x, v, 1.0, box);
+  EXPECT_NEAR(x.x, 0.05, 1e-15);
+  EXPECT_NEAR(x.z, 0.05, 1e-15);  // −0.15 wrapped by the 0.2 period
 }
 
 TEST(LocalDamping, OpposesVelocityWithAlphaTimesForcePerComponent) {

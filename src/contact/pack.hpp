@@ -1,0 +1,52 @@
+#pragma once
+// The contact law's structs for W contacts at once (core/pack.hpp): loading lanes from W
+// entries of a contact table and taking lane l back out. With these, the engine's force loop
+// runs the one law of law.hpp on packs of W touching contacts.
+
+#include <cstdint>
+
+#include "contact/law.hpp"
+#include "contact/params.hpp"
+#include "contact/state.hpp"
+#include "core/pack.hpp"
+
+namespace granlab::contact {
+
+// The law's parameters of entries k[0..W-1] (params.hpp): the springs from `springs`
+// (ContactParams, or a hot copy with the same names), the dashpots from `full` when Dashpots
+// (else left zero: the law without dashpots does not read them).
+template <int W, bool Dashpots, class Springs>
+[[gnu::always_inline]] inline BasicContactParams<Pack<W>> load_params(const Springs* springs,
+                                                                    const ContactParams* full,
+                                                                    const std::uint32_t* k) {
+  BasicContactParams<Pack<W>> q;
+  for_each_spring_param([&](auto field) {
+    field(q) = Pack<W>::from_lanes([&](int l) { return field(springs[k[l]]); });
+  });
+  if constexpr (Dashpots)
+    for_each_dashpot_param([&](auto field) {
+      field(q) = Pack<W>::from_lanes([&](int l) { return field(full[k[l]]); });
+    });
+  return q;
+}
+
+// The histories of table entries k[0..W-1], and lane l of a pack of histories.
+template <int W>
+[[gnu::always_inline]] inline BasicContactState<Pack<W>> load_state(const ContactState* s,
+                                                                  const std::uint32_t* k) {
+  using S = ContactState;
+  return {gather<W>(s, k, &S::F_s), gather<W>(s, k, &S::M_r), gather<W>(s, k, &S::M_t),
+          gather<W>(s, k, &S::n)};
+}
+template <int W>
+[[gnu::always_inline]] inline ContactState state_lane(const BasicContactState<Pack<W>>& q, int l) {
+  return {granlab::lane(q.F_s, l), granlab::lane(q.M_r, l), granlab::lane(q.M_t, l),
+          granlab::lane(q.n, l)};
+}
+template <int W>
+[[gnu::always_inline]] inline Dissipation dissipation_lane(const BasicDissipation<Pack<W>>& q, int l) {
+  return {granlab::lane(q.D_s, l), granlab::lane(q.D_r, l),
+          granlab::lane(q.D_t, l), granlab::lane(q.D_visc, l)};
+}
+
+}  // namespace granlab::contact

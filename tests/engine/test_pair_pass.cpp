@@ -1,0 +1,210 @@
+// The engine's pair pass (engine/pair_pass.hpp, engine/pair_batch.hpp) on packs of W lanes gives
+// every table entry the bits of its one-contact path: the gap test, the bookkeeping of contacts
+// that open and close, the law with its history, forces, flags and dissipation, and the
+// blow-up flag. Over many steps of random particles, for every pack width a build can use
+// (4 and 8 compile on any target) and for the width this build runs (kPackWidth).
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "contact/model.hpp"
+#include "core/pack.hpp"
+#include "engine/pair_batch.hpp"
+#include "engine/pair_pass.hpp"
+
+namespace granlab::engine {
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// A cloud of spheres in a periodic box and the pairs of a neighbour list over them (every pair
+// within reach + skin), with one pair table per path.
+struct Cloud {
+  std::vector<Vec3> x, v, w;
+  std::vector<double> r;
+  std::vector<std::uint32_t> ti, tj;
+  Box box{{0, 0, 0}, {1.2e-3, 1.2e-3, 1.2e-3}, {true, true, true}};
+  contact::ModelParams model;
+
+  struct Table {
+    std::vector<std::uint8_t> active, flags;
+    std::vector<contact::ContactParams> params;
+    std::vector<HotParams> hot;
+    std::vector<contact::ContactState> state;
+    std::vector<ContactForces> out;
+    std::vector<contact::Dissipation> diss;
+    explicit Table(std::size_t n)
+        : active(n), flags(n), params(n), hot(n), state(n), out(n), diss(n) {}
+  };
+
+  explicit Cloud(std::uint64_t seed, bool dashpots) {
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    model.beta = 0.3;
+    model.mu = 0.5;
+    model.zeta_c = 0.5;
+    if (dashpots) {
+      model.c_n = 2e-3;
+      model.c_s = 1e-3;
+    }
+    const int n = 300;
+    for (int p = 0; p < n; ++p) {
+      x.push_back({u(g) * 1.2e-3, u(g) * 1.2e-3, u(g) * 1.2e-3});
+      v.push_back({1e-3 * (u(g) - 0.5), 1e-3 * (u(g) - 0.5), 1e-3 * (u(g) - 0.5)});
+      w.push_back({20.0 * (u(g) - 0.5), 20.0 * (u(g) - 0.5), 20.0 * (u(g) - 0.5)});
+      r.push_back(1e-4 * (1.0 + 0.3 * u(g)));
+    }
+    const MinimumImage image(box);
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(n); ++i)
+      for (std::uint32_t j = i + 1; j < static_cast<std::uint32_t>(n); ++j) {
+        const double reach = r[i] + r[j] + 3e-5;
+        if (norm2(image(x[i] - x[j])) < reach * reach) {
+          ti.push_back(i);
+          tj.push_back(j);
+        }
+      }
+  }
+  // Random motion: the particles drift, so contacts open, close and slide.
+  void move(std::mt19937_64& g, double dt) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t p = 0; p < x.size(); ++p) {
+      v[p] += Vec3{u(g), u(g), u(g)} * 2e-4;
+      w[p] += Vec3{u(g), u(g), u(g)} * 4.0;
+      x[p] += v[p] * dt;
+      for (int a = 0; a < 3; ++a) x[p][a] = box.wrap(a, x[p][a]);
+    }
+  }
+  template <bool Ledger, bool Dashpots>
+  PairPass<Ledger, Dashpots> pass(Table& t, double dt) const {
+    return {x.data(),       v.data(),       w.data(),        r.data(),        ti.data(),
+            tj.data(),      t.active.data(), t.flags.data(),  t.params.data(), t.hot.data(),
+            t.state.data(), t.out.data(),   t.diss.data(),   model,           MinimumImage(box),
+            dt,             0.05};
+  }
+};
+
+// Every candidate through the one-contact path.
+template <bool Ledger, bool Dashpots>
+bool one_by_one(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
+  bool bad = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Gap<double> g = pass.gap(k);
+    pass.track(k, g.touching);
+    if (g.touching) bad = pass.one(static_cast<std::uint32_t>(k), g.d, g.dist2) || bad;
+  }
+  return bad;
+}
+
+// As the engine's loop (forces.cpp): the gap test W at a time, the batch of packs of W.
+template <int W, bool Ledger, bool Dashpots>
+bool in_packs(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
+  PairBatch<W, PairPass<Ledger, Dashpots>> batch(pass);
+  std::size_t k = 0;
+  for (; k + W <= n; k += W) {
+    const Gap<Pack<W>> g = pass.template gaps<W>(k);
+    for (int l = 0; l < W; ++l) {
+      const Gap<double> one = pass.gap(k + l);  // the gap test gives the one-candidate bits
+      EXPECT_TRUE(same_bits(one.d, lane(g.d, l)) && same_bits(one.dist2, g.dist2[l]) &&
+                  one.touching == g.touching[l]);
+      pass.track(k + l, g.touching[l]);
+      batch.push_if(g.touching[l], static_cast<std::uint32_t>(k + l), lane(g.d, l), g.dist2[l]);
+    }
+  }
+  for (; k < n; ++k) {
+    const Gap<double> g = pass.gap(k);
+    pass.track(k, g.touching);
+    batch.push_if(g.touching, static_cast<std::uint32_t>(k), g.d, g.dist2);
+  }
+  return batch.finish();
+}
+
+template <int W, bool Ledger, bool Dashpots>
+void expect_packs_match_one_by_one(std::uint64_t seed) {
+  Cloud c(seed, Dashpots);
+  const std::size_t n = c.ti.size();
+  ASSERT_GT(n, 200u);
+  Cloud::Table scalar(n), packed(n);
+  std::mt19937_64 g(seed + 100);
+  const double dt = 2e-2;
+  int touching_max = 0, opened = 0, sliding = 0;
+  std::vector<std::uint8_t> was(n, 0);
+  for (int step = 0; step < 150; ++step) {
+    c.move(g, dt);
+    const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n);
+    const bool bad_packed = in_packs<W>(c.pass<Ledger, Dashpots>(packed, dt), n);
+    EXPECT_EQ(bad_scalar, bad_packed);
+    ASSERT_TRUE(same_bytes(scalar.active, packed.active)) << "step " << step;
+    ASSERT_TRUE(same_bytes(scalar.flags, packed.flags)) << "step " << step;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!scalar.active[k]) continue;
+      const contact::ContactState &a = scalar.state[k], &b = packed.state[k];
+      ASSERT_TRUE(same_bits(a.F_s, b.F_s) && same_bits(a.M_r, b.M_r) && same_bits(a.M_t, b.M_t) &&
+                  same_bits(a.n, b.n))
+          << "history of entry " << k << " at step " << step;
+      const ContactForces &p = scalar.out[k], &q = packed.out[k];
+      ASSERT_TRUE(same_bits(p.force_i, q.force_i) && same_bits(p.torque_i, q.torque_i) &&
+                  same_bits(p.torque_j, q.torque_j))
+          << "forces of entry " << k << " at step " << step;
+      if constexpr (Ledger) {
+        const contact::Dissipation &d = scalar.diss[k], &e = packed.diss[k];
+        ASSERT_TRUE(same_bits(d.D_s, e.D_s) && same_bits(d.D_r, e.D_r) && same_bits(d.D_t, e.D_t) &&
+                    same_bits(d.D_visc, e.D_visc))
+            << "dissipation of entry " << k << " at step " << step;
+      }
+      opened += was[k] ? 0 : 1;
+      sliding += scalar.flags[k] & kSliding ? 1 : 0;
+    }
+    int touching = 0;
+    for (std::size_t k = 0; k < n; ++k) touching += scalar.active[k];
+    touching_max = std::max(touching_max, touching);
+    was = scalar.active;
+  }
+  EXPECT_GT(touching_max, 3 * W);  // whole packs were formed, and the rest went one by one
+  EXPECT_GT(opened, 100);          // contacts formed during the run (and others opened)
+  EXPECT_GT(sliding, 50);          // the sliding limit was reached
+}
+
+TEST(PairPass, Packs4MatchOneByOne) { expect_packs_match_one_by_one<4, false, false>(1); }
+TEST(PairPass, Packs4MatchOneByOneWithLedgerAndDashpots) { expect_packs_match_one_by_one<4, true, true>(2); }
+TEST(PairPass, Packs8MatchOneByOne) { expect_packs_match_one_by_one<8, false, false>(3); }
+TEST(PairPass, Packs8MatchOneByOneWithLedgerAndDashpots) { expect_packs_match_one_by_one<8, true, true>(4); }
+TEST(PairPass, ThisBuildsWidthMatchesOneByOne) {
+  if constexpr (kPackWidth > 1) {
+    expect_packs_match_one_by_one<kPackWidth, true, false>(5);
+    expect_packs_match_one_by_one<kPackWidth, false, true>(6);
+  } else {
+    GTEST_SKIP() << "this build evaluates every contact one by one (kPackWidth = 1)";
+  }
+}
+
+// The hot copy holds exactly the springs and limits of the full parameters.
+TEST(PairPass, HotParamsCopyTheSpringFields) {
+  contact::ContactParams p;
+  double value = 1.0;
+  contact::for_each_spring_param([&](auto field) { field(p) = value++; });
+  contact::for_each_dashpot_param([&](auto field) { field(p) = value++; });
+  const HotParams h = hot_params(p);
+  EXPECT_EQ(h.K_n, p.K_n);
+  EXPECT_EQ(h.K_s, p.K_s);
+  EXPECT_EQ(h.K_r, p.K_r);
+  EXPECT_EQ(h.K_t, p.K_t);
+  EXPECT_EQ(h.mu, p.mu);
+  EXPECT_EQ(h.roll_cap_per_Fn, p.roll_cap_per_Fn);
+  EXPECT_EQ(h.twist_cap_per_Fn, p.twist_cap_per_Fn);
+  EXPECT_EQ(p.c_t, 11.0);  // 7 springs and limits, then 4 dashpots: every field named once
+}
+
+}  // namespace
+}  // namespace granlab::engine
