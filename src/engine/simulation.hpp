@@ -127,8 +127,9 @@ class Simulation {
   // --- checkpoint ----------------------------------------------------------------------------
   // Binary file of the full state (particles, contact histories, walls, ledger, step count,
   // config). A restored run continues bit-identically to an uninterrupted one.
-  void save(const std::string& path) const;
-  static Simulation restore(const std::string& path);
+  // `label`: the caller's text saved inside the file (restore gives it back).
+  void save(const std::string& path, const std::string& label = {}) const;
+  static Simulation restore(const std::string& path, std::string* label = nullptr);
 
  private:
   struct RestoreTag {};
@@ -214,5 +215,9 @@ class Simulation {
   std::function<void(const std::string&)> warn_;
   bool warned_dt_ = false;
 };
+
+// The label of a checkpoint file (Simulation::save), after checking the whole file: its
+// magic, version, size and checksum. Throws granlab::Error naming the file otherwise.
+std::string read_checkpoint_label(const std::string& path);
 
 }  // namespace granlab::engine

@@ -1,8 +1,8 @@
 #pragma once
 // The names of a test's stages as the files of a run folder write them (docs/outputs.md): the
-// `stage` column of history.csv, the keys of summary.json's "stages", the sidecar <file>.stage
-// of a saved state, `granlab run --stop-after` and summary.json's "stopped_after". Every writer
-// and reader takes them from here.
+// `stage` column of history.csv, the keys of summary.json's "stages", the stage in the label
+// of a saved state (runs/saved_state.hpp), `granlab run --stop-after` and summary.json's
+// "stopped_after". Every writer and reader takes them from here.
 
 #include <cstddef>
 #include <string>
@@ -17,7 +17,7 @@ inline constexpr char isotropic[] = "isotropic";      // isotropic compression t
 inline constexpr char shear[] = "shear";              // CTC or PSC
 inline constexpr char restored[] = "restored";        // a run started from a saved state (no rows)
 
-// The saved states of a run folder (<name>.state and its .stage sidecar): `prepared`, the
+// The saved states of a run folder (<name>.state, its stage in its label): `prepared`, the
 // sample after the vertical stage, and `isotropic`, after isotropic compression.
 inline constexpr char prepared[] = "prepared";
 

@@ -13,6 +13,7 @@
 #include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
 #include "io/text_file.hpp"
+#include "runs/saved_state.hpp"
 #include "runs/worker_pool.hpp"
 
 namespace granlab::runs {
@@ -95,9 +96,14 @@ struct Task {
   std::string message;
 };
 
+// A preparation is ready when its state is a complete, valid prepared state of this build.
 bool prepared_ready(const fs::path& dir, const std::string& prep_text) {
-  return fs::exists(dir / "prepared.state") && fs::exists(dir / "prepared.state.stage") &&
-         fs::exists(dir / "summary.json") && read_text(dir / "preparation.txt") == prep_text;
+  if (!fs::exists(dir / "summary.json") || read_text(dir / "preparation.txt") != prep_text) return false;
+  try {
+    return saved_state_stage((dir / "prepared.state").string()) == io::stage_names::prepared;
+  } catch (const Error&) {
+    return false;  // made again
+  }
 }
 
 // One campaign in this session: the plan (which runs and preparations are to be made), then

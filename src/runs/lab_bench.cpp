@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "io/stage_names.hpp"
 #include "runs/lab_run.hpp"
+#include "runs/saved_state.hpp"
 #include "lab/stages.hpp"
 
 namespace granlab::runs {

@@ -24,6 +24,7 @@
 #include "measurements/void_ratio.hpp"
 #include "runs/history_columns.hpp"
 #include "runs/progress.hpp"
+#include "runs/saved_state.hpp"
 
 namespace granlab::runs {
 
@@ -103,13 +104,6 @@ struct ShearSeries {
     last = st;
   }
 };
-
-void save_state(const engine::Simulation& sim, const fs::path& file, const char* stage) {
-  const std::string tmp = file.string() + ".tmp";
-  sim.save(tmp);
-  fs::rename(tmp, file);
-  io::write_text_file_atomic(file.string() + ".stage", std::string(stage) + "\n");
-}
 
 void write_snapshot(const fs::path& dir, int index, double strain, const engine::Simulation& sim,
                     const std::map<engine::ParticleId, Vec3>& start, io::PvdCollection& pvd) {
@@ -264,15 +258,22 @@ void prepare_folder(const RunOptions& o) {
   fs::create_directories(d / "snapshots");
 }
 
-// Where a run starts: a fresh assembly, or a saved state (--from).
+// Where a run starts: a fresh assembly, or a saved state (--from), checked against the config
+// before anything is written (saved_state.hpp).
 enum class Start { fresh, prepared, isotropic };
 
-Start start_of(const RunOptions& opt) {
-  if (opt.from_state.empty()) return Start::fresh;
+struct StartPoint {
+  Start start = Start::fresh;
+  Restart restart;  // with --from
+};
+
+StartPoint start_of(const RunOptions& opt, const LabConfig& cfg) {
+  if (opt.from_state.empty()) return {};
   if (!fs::exists(opt.from_state))
     throw Error(fmt::format("--from {}: no such file", opt.from_state));
-  return saved_state_stage(opt.from_state) == stage_names::prepared ? Start::prepared
-                                                                    : Start::isotropic;
+  Restart r = check_restart(opt.from_state, cfg);
+  const Start start = r.stage == stage_names::prepared ? Start::prepared : Start::isotropic;
+  return {start, std::move(r)};
 }
 
 void write_resolved_config(const fs::path& dir, const LabConfig& cfg, const RunOptions& opt) {
@@ -291,13 +292,13 @@ class LabRun {
   LabRun(const LabRun&) = delete;
   LabRun& operator=(const LabRun&) = delete;
 
-  void run(Start start);
+  void run(const StartPoint& start);
 
  private:
   void observe();
   void on_row(const std::string& stage, const SampleState& st);
   bool prepare();  // false: stopped after it (--stop-after prepared)
-  void restore();
+  void restore(const Restart& restart);
   bool compress();  // false: stopped after it (--stop-after isotropic)
   void shear();
   void write_stage_summary();
@@ -358,13 +359,13 @@ void LabRun::on_row(const std::string& stage, const SampleState& st) {
   write_fabric_rows(fabric_, s_.sim(), st.strain.eps_1);
 }
 
-void LabRun::run(Start start) {
-  if (start == Start::fresh) {
+void LabRun::run(const StartPoint& from) {
+  if (from.start == Start::fresh) {
     if (!prepare()) return;
   } else {
-    restore();
+    restore(from.restart);
   }
-  if (start != Start::isotropic && !compress()) return;
+  if (from.start != Start::isotropic && !compress()) return;
   shear();
 }
 
@@ -373,26 +374,34 @@ bool LabRun::prepare() {
   prepare_ucm(s_, inputs);
   write_psd(dir_ / "psd.csv", s_.sim(), cfg_.assembly.psd);
   vertical_stage(s_, inputs);
-  save_state(s_.sim(), dir_ / "prepared.state", stage_names::prepared);
+  save_lab_state(s_.sim(), (dir_ / "prepared.state").string(), stage_names::prepared, cfg_);
   if (opt_.stop_after != stage_names::prepared) return true;
   progress_.finish();
   write_stage_summary();
   return false;
 }
 
-void LabRun::restore() {
+// From a saved state: the stage and the inputs were checked (check_restart); a model that
+// differs from an isotropic state's is assigned to every contact now, before the shear (the
+// ledger's W_model books the change), and the summary's stages say so.
+void LabRun::restore(const Restart& restart) {
   s_.set_simulation(engine::Simulation::restore(opt_.from_state));
   StageReport restored;
   restored.name = stage_names::restored;
   restored.ended = "at once";
-  restored.detail = "from " + opt_.from_state;
+  restored.detail = fmt::format("from the {} state {}", restart.stage, opt_.from_state);
+  if (!restart.applied.empty())
+    restored.detail += fmt::format("; the isotropic compression ran with the state's model, the "
+                                   "shear with the config's ({})",
+                                   fmt::join(restart.applied, ", "));
   s_.reports.push_back(restored);
+  if (!restart.applied.empty()) assign_test_model(s_);
 }
 
 bool LabRun::compress() {
   assign_test_model(s_);
   isotropic_stage(s_);
-  save_state(s_.sim(), dir_ / "isotropic.state", stage_names::isotropic);
+  save_lab_state(s_.sim(), (dir_ / "isotropic.state").string(), stage_names::isotropic, cfg_);
   const auto& P = s_.sim().particles();
   uniformity_ = measurements::uniformity_check(wall_box(s_.sim()), P.x, P.radius);
   if (!uniformity_->pass)
@@ -451,16 +460,6 @@ void LabRun::write_warnings() {
 
 }  // namespace
 
-std::string saved_state_stage(const std::string& state_file) {
-  std::ifstream in(state_file + ".stage");
-  std::string stage;
-  if (!(in >> stage) || (stage != stage_names::prepared && stage != stage_names::isotropic))
-    throw Error(fmt::format("{}: not a saved lab state ({}.stage is missing or names no stage "
-                            "'{}' or '{}')",
-                            state_file, state_file, stage_names::prepared, stage_names::isotropic));
-  return stage;
-}
-
 std::optional<std::string> void_ratio_warning(double e_before_shear, double e_target) {
   if (!measurements::void_ratio_off_target(e_before_shear, e_target)) return std::nullopt;
   return fmt::format("void ratio before shearing e = {:.4f} differs from the target e_ini = {:g} "
@@ -472,7 +471,7 @@ std::optional<std::string> void_ratio_warning(double e_before_shear, double e_ta
 
 void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Start start = start_of(opt);
+  const StartPoint start = start_of(opt, cfg);
   prepare_folder(opt);
   write_resolved_config(fs::path(opt.out_dir), cfg, opt);
   LabRun(cfg, opt, t0).run(start);

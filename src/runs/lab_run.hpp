@@ -27,7 +27,4 @@ void run_lab(const lab::LabConfig& cfg, const RunOptions& options);
 // measurements::kVoidRatioTolerance (0.01); nothing when within it or when either is not finite.
 std::optional<std::string> void_ratio_warning(double e_before_shear, double e_target);
 
-// Stage of a saved state file ("prepared" or "isotropic"), from its sidecar <file>.stage.
-std::string saved_state_stage(const std::string& state_file);
-
 }  // namespace granlab::runs

@@ -161,5 +161,75 @@ TEST(Checkpoint, RejectsAFileThatIsNotACheckpoint) {
   EXPECT_THROW(Simulation::restore(path), Error);
 }
 
+// A damaged or foreign checkpoint is refused whole, naming the file and what is wrong: truncated,
+// a bit flipped in the header or in the data, padded, or from another version. The label comes
+// back as saved, and no .tmp is left behind.
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void write_all(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+void expect_refused(const std::string& path, const std::string& fragment) {
+  try {
+    Simulation::restore(path);
+    ADD_FAILURE() << "restored a damaged checkpoint (expected: " << fragment << ")";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(fragment), std::string::npos) << what;
+  }
+  EXPECT_THROW(read_checkpoint_label(path), Error);
+}
+
+TEST(Checkpoint, DamagedOrForeignFilesAreRefusedByName) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "granlab_test_damaged.bin").string();
+  Simulation a = make();
+  a.step(20);
+  a.save(path, "stage = \"isotropic\"\n");
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  const std::string good = read_all(path);
+  std::string label;
+  Simulation b = Simulation::restore(path, &label);
+  EXPECT_EQ(label, "stage = \"isotropic\"\n");
+  EXPECT_EQ(read_checkpoint_label(path), label);
+
+  write_all(path, good.substr(0, good.size() / 2));
+  expect_refused(path, "truncated");
+  write_all(path, good.substr(0, 20));
+  expect_refused(path, "truncated");
+  write_all(path, good + "x");
+  expect_refused(path, "padded");
+  for (const std::size_t at : {good.size() / 3, good.size() - 5, std::size_t{40}}) {
+    std::string flipped = good;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x10);  // one bit of the data
+    write_all(path, flipped);
+    expect_refused(path, "checksum");
+  }
+  std::string header = good;
+  header[21] = static_cast<char>(header[21] ^ 0x01);  // one bit of the stored checksum
+  write_all(path, header);
+  expect_refused(path, "checksum");
+  std::string size = good;
+  size[12] = static_cast<char>(size[12] ^ 0x01);  // one bit of the stored size
+  write_all(path, size);
+  expect_refused(path, "header says");
+  std::string version = good;
+  version[8] = 3;  // a file of version 3
+  write_all(path, version);
+  expect_refused(path, "version 3");
+  std::string magic = good;
+  magic[0] = 'X';
+  write_all(path, magic);
+  expect_refused(path, "not a granlab checkpoint");
+  std::filesystem::remove(path);
+  expect_refused(path, "does not exist");
+  std::filesystem::create_directory(path);
+  expect_refused(path, "not a regular file");
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace granlab::engine

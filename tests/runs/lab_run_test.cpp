@@ -76,7 +76,7 @@ History read_history(const fs::path& file) {
 void check_run_folder(const fs::path& dir) {
   SCOPED_TRACE("run folder");
   for (const char* f : {"config.resolved.toml", "history.csv", "summary.json", "prepared.state",
-                        "prepared.state.stage", "isotropic.state", "isotropic.state.stage",
+                        "isotropic.state",
                         "snapshots.pvd", "snapshots/particles_000.vtu",
                         "snapshots/particles_001.vtu", "snapshots/box_000.vtu", "fabric.csv",
                         "psd.csv"})
