@@ -15,7 +15,7 @@ namespace {
 [[noreturn]] void fail(const std::string& path, const std::string& what, int err,
                        const std::string& tmp) {
   ::unlink(tmp.c_str());
-  throw Error(path + ": " + what + ": " + std::strerror(err));
+  throw io_error(path + ": " + what + ": " + std::strerror(err));
 }
 
 std::string folder_of(const std::string& path) {

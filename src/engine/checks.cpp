@@ -35,7 +35,7 @@ void Simulation::check_blow_up_particles() const {
   std::size_t worst = n;
   for (std::size_t i = 0; i < n; ++i)
     if (bad(i) && (worst == n || P_.id[i] < P_.id[worst])) worst = i;
-  throw Error("blow-up at step " + std::to_string(step_) + ": particle id " +
+  throw physics_error("blow-up at step " + std::to_string(step_) + ": particle id " +
               std::to_string(P_.id[worst]) + " has position " + fmt_vec(P_.x[worst]) +
               " m, velocity " + fmt_vec(P_.v[worst]) + " m/s, angular velocity " +
               fmt_vec(P_.w[worst]) + " rad/s (limit: non-finite, or moving more than " +
@@ -50,7 +50,7 @@ void Simulation::report_overlap_blow_up() const {
     const double u = pair_overlap(k);
     const double r = std::min(P_.radius[i], P_.radius[j]);
     if (u > frac * r)
-      throw Error("blow-up at step " + std::to_string(step_) + ": overlap " + fmt(u) +
+      throw physics_error("blow-up at step " + std::to_string(step_) + ": overlap " + fmt(u) +
                   " m between particle ids " + std::to_string(P_.id[i]) + " and " +
                   std::to_string(P_.id[j]) + " exceeds " + fmt(frac) +
                   " of the smaller radius " + fmt(r) + " m; reduce dt or wall speeds");
@@ -61,12 +61,12 @@ void Simulation::report_overlap_blow_up() const {
     const auto id = static_cast<walls::WallId>(wall_contacts_.wall[k]);
     const double u = wall_overlap(k);
     if (u > frac * P_.radius[i])
-      throw Error("blow-up at step " + std::to_string(step_) + ": overlap " + fmt(u) +
+      throw physics_error("blow-up at step " + std::to_string(step_) + ": overlap " + fmt(u) +
                   " m of particle id " + std::to_string(P_.id[i]) + " with wall " +
                   std::string(walls::wall_name(id)) + " exceeds " + fmt(frac) +
                   " of its radius; reduce dt or wall speeds");
   }
-  throw Error("blow-up at step " + std::to_string(step_) + ": runaway overlap");
+  throw physics_error("blow-up at step " + std::to_string(step_) + ": runaway overlap");
 }
 
 integration::CriticalStep Simulation::critical_time_step() const {
@@ -105,7 +105,7 @@ void Simulation::check_time_step() {
                            " s)";
   if (cfg_.dt > limit) {
     if (cfg_.dt_policy == TimeStepPolicy::refuse)
-      throw Error(what + ": unstable, refusing to run; reduce dt or scale the density up");
+      throw physics_error(what + ": unstable, refusing to run; reduce dt or scale the density up");
     if (!warned_dt_) warn_(what + ": above the stable limit");
     warned_dt_ = true;
   } else if (cfg_.dt > c.dt_crit && !warned_dt_) {

@@ -5,8 +5,10 @@
 #include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "io/input_file.hpp"
 
 namespace granlab::io {
 
@@ -40,8 +42,7 @@ std::string join(const std::vector<std::string>& v) {
 }  // namespace
 
 CsvTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("{}: cannot open the file", path));
+  std::istringstream in(read_input_file(path, "CSV table", 1u << 30));
   CsvTable t;
   std::string line;
   long lineno = 0;

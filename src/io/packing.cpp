@@ -6,12 +6,12 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/input_file.hpp"
 
 namespace granlab::io {
 
 Packing read_packing(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("{}: cannot open the packing file", path));
+  std::istringstream in(read_input_file(path, "packing", 1u << 30));
   Packing p;
   std::string line;
   int lineno = 0;
@@ -22,8 +22,9 @@ Packing read_packing(const std::string& path) {
     if (first == std::string::npos || line[first] == '#') continue;
     std::istringstream s(line);
     if (!have_box) {
+      std::string extra;
       if (!(s >> p.box.x >> p.box.y >> p.box.z) || !(p.box.x > 0.0) || !(p.box.y > 0.0) ||
-          !(p.box.z > 0.0))
+          !(p.box.z > 0.0) || (s >> extra))
         throw Error(fmt::format("{}:{}: expected the box lengths 'Lx Ly Lz' > 0 [m], got '{}'",
                                 path, lineno, line));
       have_box = true;
@@ -31,8 +32,10 @@ Packing read_packing(const std::string& path) {
     }
     Vec3 c;
     double r = 0.0;
-    if (!(s >> c.x >> c.y >> c.z >> r))
-      throw Error(fmt::format("{}:{}: expected 'x y z R' [m], got '{}'", path, lineno, line));
+    std::string extra;
+    if (!(s >> c.x >> c.y >> c.z >> r) || (s >> extra))
+      throw Error(fmt::format("{}:{}: expected the four numbers 'x y z R' [m], got '{}'", path,
+                              lineno, line));
     if (!(r > 0.0))
       throw Error(fmt::format("{}:{}: radius {} m must be > 0", path, lineno, r));
     for (int a = 0; a < 3; ++a)
@@ -43,6 +46,8 @@ Packing read_packing(const std::string& path) {
     p.radius.push_back(r);
   }
   if (!have_box) throw Error(fmt::format("{}: empty packing file (no box line)", path));
+  if (p.centre.empty())
+    throw Error(fmt::format("{}: the packing holds no spheres (a box line and no 'x y z R' line)", path));
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/input_file.hpp"
 
 namespace granlab::io {
 
@@ -62,11 +63,22 @@ std::string toml_number(double v) {
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a TOML float
   return s;
 }
+// A TOML basic string: quotes, backslashes and every control character escaped, so that any
+// value reads back as itself (a title with a newline stays one line).
 std::string toml_string(const std::string& v) {
   std::string out = "\"";
-  for (char c : v) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  for (const char c : v) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (u < 0x20 || u == 0x7f) out += fmt::format("\\u{:04X}", u);
+        else out += c;
+    }
   }
   return out + "\"";
 }
@@ -257,11 +269,7 @@ void TomlSection::finish() const {
 }
 
 toml::table parse_toml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("{}: cannot open the file", path));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_toml_string(buf.str(), path);
+  return parse_toml_string(read_input_file(path, "TOML config", 16u << 20), path);
 }
 
 toml::table parse_toml_string(std::string_view text, const std::string& name) {

@@ -1,7 +1,10 @@
 #include "lab/lab_config.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "io/model_config.hpp"
@@ -145,6 +148,62 @@ void read_output(io::TomlSection& t, OutputConfig& o) {
 
 }  // namespace
 
+namespace {
+// Steps that a run would take: a shear of too few steps measures nothing, and one of too many
+// (a Δt or a rate many orders of magnitude off) would never end. Layer compaction advances the
+// top wall at compaction_strain_rate of the current height, so each layer takes about
+// ln(solid fraction ratio) / (rate Δt) steps (the last layer's ratio is the largest).
+constexpr double kMinShearSteps = 100, kMaxSteps = 1e10;
+void check_run_length(const LabConfig& c, const std::string& name) {
+  const double dt = c.engine.dt;
+  const double shear_steps = c.shear.final_strain / (c.shear.strain_rate * dt);
+  if (!(shear_steps >= kMinShearSteps))
+    throw Error(fmt::format("{}: shear.strain_rate = {:g} 1/s with engine.dt = {:g} s gives {:.3g} "
+                            "steps to shear.final_strain = {:g}; at least {:g} are needed: lower the "
+                            "rate or the time step",
+                            name, c.shear.strain_rate, dt, shear_steps, c.shear.final_strain,
+                            kMinShearSteps));
+  if (!(shear_steps <= kMaxSteps))
+    throw Error(fmt::format("{}: shear.strain_rate = {:g} 1/s with engine.dt = {:g} s gives {:.3g} "
+                            "steps to shear.final_strain = {:g}, more than {:g}: the run would "
+                            "never end; raise the rate or the time step",
+                            name, c.shear.strain_rate, dt, shear_steps, c.shear.final_strain, kMaxSteps));
+  double e_min = 1e300;
+  for (double e : c.preparation.void_ratios) e_min = std::min(e_min, e);
+  const double ratio = (1.0 / (1.0 + e_min)) / c.preparation.generation_solid_fraction;
+  const double compaction_steps =
+      std::log(std::max(ratio, 2.0)) / (c.preparation.compaction_strain_rate * dt);
+  if (!(compaction_steps <= kMaxSteps))
+    throw Error(fmt::format("{}: preparation.compaction_strain_rate = {:g} 1/s with engine.dt = {:g} s "
+                            "gives about {:.3g} steps per layer, more than {:g}: the preparation "
+                            "would never end; raise the rate or the time step",
+                            name, c.preparation.compaction_strain_rate, dt, compaction_steps, kMaxSteps));
+}
+
+// The box must hold the spheres: at least two of the largest across, and a generated sample
+// (all layers at generation_solid_fraction) no taller than 50 box widths — the paper's is
+// about twice as tall as wide; more spheres than that belong in a wider box.
+void check_sample_shape(const LabConfig& c, const std::string& name) {
+  const double d_max = c.assembly.psd.d_max_m();
+  const double width = std::min(c.assembly.box_x, c.assembly.box_y);
+  if (width < 2.0 * d_max)
+    throw Error(fmt::format("{}: the box ({:g} x {:g} m) is narrower than two of the largest "
+                            "spheres (d = {:g} m): widen assembly.box_x and assembly.box_y",
+                            name, c.assembly.box_x, c.assembly.box_y, d_max));
+  const double d_min = c.assembly.psd.d_min_m();
+  const double d_mean = 0.5 * (d_min + d_max);
+  const double solids = static_cast<double>(c.assembly.n_particles) * std::numbers::pi / 6.0 *
+                        d_mean * d_mean * d_mean;
+  const double height = solids / (c.preparation.generation_solid_fraction * c.assembly.box_x *
+                                  c.assembly.box_y);
+  if (height > 50.0 * std::max(c.assembly.box_x, c.assembly.box_y))
+    throw Error(fmt::format("{}: assembly.n_particles = {} spheres in a {:g} x {:g} m box would be "
+                            "generated about {:.3g} m tall, more than 50 box widths: widen the "
+                            "box or use fewer spheres",
+                            name, c.assembly.n_particles, c.assembly.box_x, c.assembly.box_y, height));
+}
+}  // namespace
+
 LabConfig read_lab_config(const toml::table& root, const std::string& name) {
   LabConfig c;
   io::TomlSection t(root, "", name, &c.resolved);
@@ -192,6 +251,8 @@ LabConfig read_lab_config(const toml::table& root, const std::string& name) {
     throw Error(fmt::format("{}: assembly.n_particles = {} is fewer than the {} layers of "
                             "preparation.void_ratios",
                             name, c.assembly.n_particles, layers));
+  check_run_length(c, name);
+  check_sample_shape(c, name);
   for (double s : c.output.snapshot_strains)
     if (s > c.shear.final_strain)
       throw Error(fmt::format("{}: output.snapshot_strains has {:g}, beyond shear.final_strain "

@@ -2,7 +2,10 @@
 
 #include <omp.h>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace granlab::lab {
 
@@ -29,6 +32,7 @@ void LabSession::advance(const std::string& stage, std::int64_t n) {
   while (n > 0) {
     const std::int64_t to_row = every - sim().step_count() % every;
     const std::int64_t chunk = std::min(n, to_row);
+    throw_if_interrupted(fmt::format("at step {} ({})", sim().step_count(), stage));
     sim().step(chunk);
     n -= chunk;
     if (sim().step_count() % every == 0) emit_row(stage);

@@ -50,6 +50,20 @@ class ProbeRecorder {
 
 }  // namespace
 
+// The law is for small overlaps: as the engine's blow-up limit (engine/config.hpp,
+// max_overlap_fraction), a path row whose overlap exceeds 0.3 of the smaller radius is refused
+// (coincident centres included: the normal is then undefined).
+namespace {
+constexpr double kMaxOverlapFraction = 0.3;
+void check_overlap(const ProbeSetup& setup, long row, double u_n) {
+  const double r = setup.wall ? setup.r_i : std::min(setup.r_i, setup.r_j);
+  if (u_n > kMaxOverlapFraction * r)
+    throw Error(fmt::format("path row {}: overlap u_n = {:g} m is more than {:g} of the smaller "
+                            "radius {:g} m; the law is for small overlaps",
+                            row, u_n, kMaxOverlapFraction, r));
+}
+}  // namespace
+
 std::vector<ProbeRow> run_frame(const ProbeSetup& setup, const std::vector<FrameIncrement>& path) {
   ProbeRecorder rec(setup);
   double u_n = 0.0;
@@ -57,6 +71,7 @@ std::vector<ProbeRow> run_frame(const ProbeSetup& setup, const std::vector<Frame
   for (const FrameIncrement& inc : path) {
     u_n += inc.du_n;
     ++k;
+    check_overlap(setup, k, u_n);
     if (u_n <= 0.0) {
       rec.step(k, nullptr, u_n);
       continue;
@@ -84,18 +99,18 @@ std::vector<ProbeRow> run_kinematic(const ProbeSetup& setup,
   for (const KinematicStep& st : path) {
     ++k;
     std::optional<contact::ContactMotion> m;
-    double u_n = 0.0;
+    const double u_n = setup.wall ? setup.r_i - dot(st.i.x - st.j.x, wall_normal)
+                                  : setup.r_i + setup.r_j - norm(st.i.x - st.j.x);
+    check_overlap(setup, k, u_n);
     if (setup.wall) {
       if (!(st.j.w == Vec3{}))
         throw Error(fmt::format("path row {}: the wall cannot spin: wx_j, wy_j, wz_j must be 0",
                                 k));
       m = contact::sphere_wall_motion(st.i.x, st.i.v, st.i.w, setup.r_i, st.j.x, wall_normal,
                                       st.j.v, setup.dt);
-      u_n = setup.r_i - dot(st.i.x - st.j.x, wall_normal);
     } else {
       m = contact::sphere_sphere_motion(st.i.x - st.j.x, st.i.v, st.i.w, setup.r_i, st.j.v,
                                         st.j.w, setup.r_j, setup.dt);
-      u_n = setup.r_i + setup.r_j - norm(st.i.x - st.j.x);
     }
     rec.step(k, m ? &*m : nullptr, u_n);
   }

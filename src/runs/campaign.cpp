@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_section.hpp"
 #include "lab/preparation.hpp"
 
@@ -384,12 +385,9 @@ CampaignSpec read_campaign_text(const std::string& text, const std::string& file
 }
 
 CampaignSpec read_campaign_file(const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe) throw Error(fmt::format("{}: cannot open the campaign file", path));
-  std::stringstream s;
-  s << probe.rdbuf();
+  const std::string text = io::read_input_file(path, "campaign", 16u << 20);
   const fs::path dir = fs::path(path).parent_path();
-  return read_campaign_text(s.str(), path, dir.empty() ? "." : dir.string());
+  return read_campaign_text(text, path, dir.empty() ? "." : dir.string());
 }
 
 std::string campaign_resolved_toml(const CampaignSpec& spec) {

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
 #include "io/text_file.hpp"
@@ -129,6 +130,7 @@ class Campaign {
   void plan_run(std::size_t k, std::map<std::string, int>& prep_task);
   void print_plan(const std::vector<bool>& selected) const;
   void open_output();
+  [[noreturn]] void stop_workers();
   void run_workers();
   void start_ready_tasks();
   bool reap_finished_tasks();
@@ -155,6 +157,7 @@ class Campaign {
   long running_ = 0, runs_done_ = 0, runs_failed_ = 0, preps_done_ = 0;
   double run_seconds_ = 0.0, prep_seconds_ = 0.0;
   std::ofstream log_;
+  FolderLock lock_;
 };
 
 CampaignResult Campaign::run() {
@@ -267,6 +270,8 @@ void Campaign::print_plan(const std::vector<bool>& selected) const {
 }
 
 void Campaign::open_output() {
+  fs::create_directories(out_);
+  lock_ = lock_campaign_folder(out_);  // before anything in it is cleared or written
   fs::create_directories(out_ / "runs");
   fs::create_directories(out_ / "prepared");
   io::write_text_file_atomic((out_ / "campaign.resolved.toml").string(), campaign_resolved_toml(spec_));
@@ -283,6 +288,7 @@ void Campaign::run_workers() {
   progress();
   auto last_progress = Clock::now();
   for (;;) {
+    if (interrupt_signal() != 0) stop_workers();  // and throws
     start_ready_tasks();
     if (running_ == 0) break;
     std::this_thread::sleep_for(std::chrono::duration<double>(opt_.poll_seconds));
@@ -355,6 +361,30 @@ void Campaign::finished(Task& t, const WorkerExit& exit) {
   } else {
     fail_run(t, why);
   }
+}
+
+// SIGINT or SIGTERM: every running worker is sent SIGTERM and waited for (each stops at its
+// next chunk of steps, its files complete), the interrupted runs stay pending, and the campaign
+// stops with the interruption. Running the command again resumes it.
+void Campaign::stop_workers() {
+  std::vector<std::string> stopped;
+  for (auto& t : tasks_)
+    if (t.state == Task::running) {
+      signal_worker(t.pid);
+      stopped.push_back(t.label);
+    }
+  for (auto& t : tasks_)
+    if (t.state == Task::running) {
+      wait_worker(t.pid);
+      t.state = Task::waiting;
+      --running_;
+    }
+  write_csv();
+  note(fmt::format("campaign {} interrupted; stopped {}; run the same command again to resume",
+                   spec_.name, stopped.empty() ? std::string("no worker") : fmt::format("{}", fmt::join(stopped, ", "))));
+  throw_if_interrupted(fmt::format("(campaign {}: {} worker(s) stopped, their runs left pending)",
+                                   spec_.name, stopped.size()));
+  throw Error("campaign: stopped without an interruption", ErrorKind::interrupted);  // not reached
 }
 
 void Campaign::launch(Task& t) {

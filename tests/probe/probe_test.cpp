@@ -201,7 +201,7 @@ TEST(Probe, BadCasesAreRefusedWithOneLine) {
   expect_refused("xi", xi, kPath, "model.xi");
   expect_refused("columns", kCase,
                  "du_n,du_sx,du_sy,dtheta_rx,dtheta_ry,dtheta_t\n1e-6,0,0,0,0\n", "path.csv:2");
-  expect_refused("missing", kCase, "", "path.csv: cannot open");
+  expect_refused("missing", kCase, "", "path.csv: no such");
   std::string mode = kCase;
   mode.replace(mode.find("\"frame\""), 7, "\"sideways\"");
   expect_refused("mode", mode, kPath, "mode");
@@ -214,5 +214,5 @@ TEST(Probe, MissingCaseFileIsRefused) {
   const fs::path d = scratch("nocase");
   const CommandResult r = run_granlab("contact " + (d / "nope.toml").string(), d);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("nope.toml: cannot open"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nope.toml: no such"), std::string::npos) << r.err;
 }
