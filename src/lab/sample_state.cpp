@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "measurements/contact_view.hpp"
+#include "measurements/measured_contact.hpp"
 #include "measurements/inertial_number.hpp"
 #include "measurements/void_ratio.hpp"
 
@@ -40,14 +40,14 @@ double servo_error(const engine::Simulation& sim) {
 }
 
 namespace {
-std::vector<measurements::ContactView> pair_views(const engine::Simulation& sim,
+std::vector<measurements::MeasuredContact> pair_views(const engine::Simulation& sim,
                                                   std::vector<Vec3>* all_forces) {
-  std::vector<measurements::ContactView> views;
+  std::vector<measurements::MeasuredContact> views;
   views.reserve(sim.contact_count());
   sim.for_each_contact([&](const engine::ContactView& c) {
     if (all_forces) all_forces->push_back(c.force_i);
     if (c.is_wall) return;
-    measurements::ContactView v;
+    measurements::MeasuredContact v;
     v.i = c.index_i;
     v.j = c.index_j;
     v.point = c.contact_point;
@@ -62,7 +62,7 @@ std::vector<measurements::ContactView> pair_views(const engine::Simulation& sim,
 }
 }  // namespace
 
-std::vector<measurements::ContactView> contact_views(const engine::Simulation& sim) {
+std::vector<measurements::MeasuredContact> contact_views(const engine::Simulation& sim) {
   return pair_views(sim, nullptr);
 }
 

@@ -9,7 +9,7 @@
 
 #include "engine/simulation.hpp"
 #include "measurements/box.hpp"
-#include "measurements/contact_view.hpp"
+#include "measurements/measured_contact.hpp"
 #include "measurements/contact_statistics.hpp"
 #include "measurements/coordination.hpp"
 #include "measurements/wall_stress.hpp"
@@ -57,7 +57,7 @@ double equilibrium_ratio(const engine::Simulation& sim, double stress_scale_Pa);
 // (|v| + r |ω|) Δt / d̄ [-]. Zero only when nothing moves, whatever the forces.
 double motion_per_step(const engine::Simulation& sim);
 // The current sphere–sphere contacts as the measurements see them.
-std::vector<measurements::ContactView> contact_views(const engine::Simulation& sim);
+std::vector<measurements::MeasuredContact> contact_views(const engine::Simulation& sim);
 // Mean particle diameter [m].
 double mean_diameter(const engine::Simulation& sim);
 

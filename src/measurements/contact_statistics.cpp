@@ -5,12 +5,12 @@
 
 namespace granlab::measurements {
 
-LimitFractions limit_fractions(std::span<const ContactView> contacts) {
+LimitFractions limit_fractions(std::span<const MeasuredContact> contacts) {
   LimitFractions f;
   f.contacts = contacts.size();
   if (contacts.empty()) return f;
   std::size_t s = 0, r = 0, t = 0;
-  for (const ContactView& c : contacts) {
+  for (const MeasuredContact& c : contacts) {
     if (at_sliding_limit(c)) ++s;
     if (at_rolling_limit(c)) ++r;
     if (at_twisting_limit(c)) ++t;
@@ -41,9 +41,9 @@ double sum_of_norms(std::span<const Vec3> forces_N) {
 }  // namespace
 
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
-                              std::span<const ContactView> contacts) {
+                              std::span<const MeasuredContact> contacts) {
   double sc = 0.0;
-  for (const ContactView& c : contacts) sc += norm(c.force);
+  for (const MeasuredContact& c : contacts) sc += norm(c.force);
   return ratio_of_means(sum_of_norms(unbalanced_forces_N), unbalanced_forces_N.size(), sc,
                         contacts.size());
 }

@@ -7,7 +7,7 @@
 #include <span>
 
 #include "core/vec3.hpp"
-#include "measurements/contact_view.hpp"
+#include "measurements/measured_contact.hpp"
 
 namespace granlab::measurements {
 
@@ -17,13 +17,13 @@ struct LimitFractions {
   double rolling = 0.0;   // share with rolling_ratio > 0.99
   double twisting = 0.0;  // share with twisting_ratio > 0.99
 };
-LimitFractions limit_fractions(std::span<const ContactView> contacts);
+LimitFractions limit_fractions(std::span<const MeasuredContact> contacts);
 
 // Unbalanced-force ratio = (mean over particles of |F_unbalanced|) / (mean over contacts of
 // |F_contact|), F_unbalanced being the resultant of all forces on a particle. 0 when both
 // means are 0 (nothing moves, nothing touches); +∞ when only the contact mean is 0.
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
-                              std::span<const ContactView> contacts);
+                              std::span<const MeasuredContact> contacts);
 double unbalanced_force_ratio(std::span<const Vec3> unbalanced_forces_N,
                               std::span<const Vec3> contact_forces_N);
 // The same, relative to a force scale that cannot vanish: (mean |F_unbalanced|) /

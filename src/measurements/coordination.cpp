@@ -7,9 +7,9 @@
 
 namespace granlab::measurements {
 
-Coordination coordination(std::span<const ContactView> contacts, std::size_t particle_count) {
+Coordination coordination(std::span<const MeasuredContact> contacts, std::size_t particle_count) {
   std::vector<std::size_t> degree(particle_count, 0);
-  for (const ContactView& c : contacts) {
+  for (const MeasuredContact& c : contacts) {
     if (c.i >= particle_count || c.j >= particle_count || c.i == c.j) {
       throw Error("coordination: contact (" + std::to_string(c.i) + ", " + std::to_string(c.j) +
                   ") must join two different particles of 0.." +

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <span>
 
-#include "measurements/contact_view.hpp"
+#include "measurements/measured_contact.hpp"
 
 namespace granlab::measurements {
 
@@ -24,6 +24,6 @@ struct Coordination {
 
 // `contacts` are particle–particle contacts between particles 0 … particle_count−1. Throws
 // granlab::Error if an index is out of range or i == j.
-Coordination coordination(std::span<const ContactView> contacts, std::size_t particle_count);
+Coordination coordination(std::span<const MeasuredContact> contacts, std::size_t particle_count);
 
 }  // namespace granlab::measurements

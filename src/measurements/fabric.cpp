@@ -17,7 +17,7 @@ std::size_t fabric_bin(double angle_deg) {
 namespace {
 
 // Adds contact c to rose `rose` with in-plane components (u, v) of its normal.
-void count(Rose& rose, const ContactView& c, double u, double v, double min_projection) {
+void count(Rose& rose, const MeasuredContact& c, double u, double v, double min_projection) {
   if (std::hypot(u, v) < min_projection) return;
   const double theta = std::atan2(v, u) * 180.0 / std::numbers::pi;
   // n and −n: the opposite direction is θ + 180° (not atan2(−v, −u), whose ±180° branch cut
@@ -44,10 +44,10 @@ void normalise(Rose& rose) {
 
 }  // namespace
 
-Fabric contact_fabric(std::span<const ContactView> contacts, const WallBox& box,
+Fabric contact_fabric(std::span<const MeasuredContact> contacts, const WallBox& box,
                       const FabricOptions& options) {
   Fabric f;
-  for (const ContactView& c : contacts) {
+  for (const MeasuredContact& c : contacts) {
     // Only contacts farther than the exclusion distance (the lab: 2 d_max) from every wall
     // (docs/measurements.md, "Fabric").
     if (box.distance_to_walls_m(c.point) < options.wall_exclusion_m) {

@@ -9,7 +9,7 @@
 #include <span>
 
 #include "measurements/box.hpp"
-#include "measurements/contact_view.hpp"
+#include "measurements/measured_contact.hpp"
 
 namespace granlab::measurements {
 
@@ -42,7 +42,7 @@ struct FabricOptions {
   double min_projection = 1e-6;
 };
 
-Fabric contact_fabric(std::span<const ContactView> contacts, const WallBox& box,
+Fabric contact_fabric(std::span<const MeasuredContact> contacts, const WallBox& box,
                       const FabricOptions& options);
 
 // The bin [0, 72) of an angle in degrees (any real value, wrapped into [0°, 360°)).

@@ -15,8 +15,8 @@ using namespace granlab::measurements;
 
 namespace {
 
-ContactView edge(std::uint32_t i, std::uint32_t j) {
-  ContactView c;
+MeasuredContact edge(std::uint32_t i, std::uint32_t j) {
+  MeasuredContact c;
   c.i = i;
   c.j = j;
   return c;
@@ -28,7 +28,7 @@ TEST(Coordination, HandMadeGraph) {
   // 7 particles: triangle 0-1-2, tail 2-3, tail 0-4, particles 5 and 6 free.
   // Degrees 3, 2, 3, 1, 1, 0, 0: C = 5, N0 = 2, N1 = 2, CN = (10 − 2)/(7 − 2 − 2) = 8/3,
   // the mean degree of particles 0, 1, 2: (3 + 2 + 3)/3.
-  const std::vector<ContactView> c{edge(0, 1), edge(1, 2), edge(2, 0), edge(2, 3), edge(0, 4)};
+  const std::vector<MeasuredContact> c{edge(0, 1), edge(1, 2), edge(2, 0), edge(2, 3), edge(0, 4)};
   const Coordination cn = coordination(c, 7);
   EXPECT_EQ(cn.contacts, 5u);
   EXPECT_EQ(cn.no_contact, 2u);
@@ -39,7 +39,7 @@ TEST(Coordination, HandMadeGraph) {
 
 TEST(Coordination, IsolatedPairHasNoMechanicalContacts) {
   // Two particles touching each other only: both are rattlers (1 contact), CN = 0.
-  const std::vector<ContactView> c{edge(0, 1)};
+  const std::vector<MeasuredContact> c{edge(0, 1)};
   const Coordination cn = coordination(c, 3);
   EXPECT_EQ(cn.one_contact, 2u);
   EXPECT_EQ(cn.mechanical, 0.0);
@@ -56,7 +56,7 @@ TEST(Coordination, FormulaEqualsMeanDegreeOfNonRattlers) {
       if (i == j) continue;
       pairs.insert({std::min(i, j), std::max(i, j)});
     }
-    std::vector<ContactView> c;
+    std::vector<MeasuredContact> c;
     std::vector<int> deg(n, 0);
     for (auto [i, j] : pairs) {
       c.push_back(edge(i, j));
@@ -76,6 +76,6 @@ TEST(Coordination, FormulaEqualsMeanDegreeOfNonRattlers) {
 }
 
 TEST(Coordination, RejectsBadIndices) {
-  EXPECT_THROW(coordination(std::vector<ContactView>{edge(0, 5)}, 3), granlab::Error);
-  EXPECT_THROW(coordination(std::vector<ContactView>{edge(1, 1)}, 3), granlab::Error);
+  EXPECT_THROW(coordination(std::vector<MeasuredContact>{edge(0, 5)}, 3), granlab::Error);
+  EXPECT_THROW(coordination(std::vector<MeasuredContact>{edge(1, 1)}, 3), granlab::Error);
 }

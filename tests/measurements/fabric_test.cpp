@@ -16,8 +16,8 @@ namespace {
 
 const WallBox kBox{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}};
 
-ContactView with_normal(const Vec3& n, double sliding = 0.0) {
-  ContactView c;
+MeasuredContact with_normal(const Vec3& n, double sliding = 0.0) {
+  MeasuredContact c;
   c.point = {0.5, 0.5, 0.5};
   c.normal = n;
   c.sliding_ratio = sliding;
@@ -42,7 +42,7 @@ TEST(Fabric, Bins) {
 }
 
 TEST(Fabric, AllNormalsAlongXGiveTwoBinsOfHalf) {
-  const std::vector<ContactView> c(10, with_normal({1.0, 0.0, 0.0}));
+  const std::vector<MeasuredContact> c(10, with_normal({1.0, 0.0, 0.0}));
   const Fabric f = contact_fabric(c, kBox, {});
   for (const Rose* r : {&f.xz, &f.xy}) {
     EXPECT_EQ(r->contacts, 10u);
@@ -54,7 +54,7 @@ TEST(Fabric, AllNormalsAlongXGiveTwoBinsOfHalf) {
 }
 
 TEST(Fabric, VerticalNormalsAreOutOfTheXYPlane) {
-  const std::vector<ContactView> c(4, with_normal({0.0, 0.0, -1.0}));
+  const std::vector<MeasuredContact> c(4, with_normal({0.0, 0.0, -1.0}));
   const Fabric f = contact_fabric(c, kBox, {});
   EXPECT_DOUBLE_EQ(f.xz.all[18], 0.5);  // 90°
   EXPECT_DOUBLE_EQ(f.xz.all[54], 0.5);  // 270°
@@ -64,9 +64,9 @@ TEST(Fabric, VerticalNormalsAreOutOfTheXYPlane) {
 
 TEST(Fabric, MixedSetWithSlidingSubsetAndWallExclusion) {
   const double t = 47.0 * std::numbers::pi / 180.0;
-  std::vector<ContactView> c(3, with_normal({1.0, 0.0, 0.0}));
+  std::vector<MeasuredContact> c(3, with_normal({1.0, 0.0, 0.0}));
   c.push_back(with_normal({std::cos(t), 0.0, std::sin(t)}, 1.0));  // at the sliding limit
-  ContactView near_wall = with_normal({0.0, 0.0, 1.0});
+  MeasuredContact near_wall = with_normal({0.0, 0.0, 1.0});
   near_wall.point = {0.5, 0.5, 0.99};  // 0.01 from the top wall
   c.push_back(near_wall);
   FabricOptions opt;
@@ -94,7 +94,7 @@ TEST(Fabric, IsotropicNormalsGiveAFlatRose) {
   // uniform on any coordinate plane, so each 5° bin holds 1/72 (± sampling noise).
   std::mt19937_64 rng(11);
   std::normal_distribution<double> gauss;  // distribution only shapes the test input
-  std::vector<ContactView> c;
+  std::vector<MeasuredContact> c;
   for (int k = 0; k < 200000; ++k) {
     Vec3 n{gauss(rng), gauss(rng), gauss(rng)};
     c.push_back(with_normal(n / granlab::norm(n)));

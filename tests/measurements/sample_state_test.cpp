@@ -33,7 +33,7 @@ TEST(VoidRatio, OffTargetBeyondTheTolerance) {
 }
 
 TEST(LimitFractions, ThresholdIsStrictlyAbove099) {
-  std::vector<ContactView> c(4);
+  std::vector<MeasuredContact> c(4);
   const double s[4] = {1.0, 0.995, 0.99, 0.5};
   for (int k = 0; k < 4; ++k) {
     c[static_cast<std::size_t>(k)].sliding_ratio = s[k];
@@ -46,16 +46,10 @@ TEST(LimitFractions, ThresholdIsStrictlyAbove099) {
   EXPECT_EQ(limit_fractions({}).sliding, 0.0);
 }
 
-TEST(LimitFractions, MobilisationRatioWithZeroCap) {
-  EXPECT_DOUBLE_EQ(mobilisation_ratio(0.3, 0.6), 0.5);
-  EXPECT_EQ(mobilisation_ratio(0.0, 0.0), 0.0);  // μ = 0 and no force: nothing mobilised
-  EXPECT_EQ(mobilisation_ratio(1e-9, 0.0), 1.0);
-}
-
 TEST(UnbalancedForce, RatioOfMeans) {
   // |F_u| = 5 and 0 → mean 2.5 N; contact forces 10 and 20 N → mean 15 N; ratio 1/6.
   const std::vector<Vec3> fu{{3.0, 4.0, 0.0}, {0.0, 0.0, 0.0}};
-  std::vector<ContactView> c(2);
+  std::vector<MeasuredContact> c(2);
   c[0].force = {0.0, 0.0, 10.0};
   c[1].force = {12.0, 16.0, 0.0};
   EXPECT_DOUBLE_EQ(unbalanced_force_ratio(fu, c), 1.0 / 6.0);

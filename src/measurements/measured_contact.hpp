@@ -1,7 +1,10 @@
 #pragma once
-// What the measurements need to know about one particle–particle contact. Plain data: the
-// engine fills it from its own contact table (engine::ContactView: i = index_i, j = index_j,
-// point = contact_point, normal, force = force_i, the three ratios; wall contacts left out).
+// What the measurements need to know about one particle–particle contact. Plain data, so that
+// measurements/ depends on nothing but core and is tested without an engine: the lab fills it
+// from the engine's own view of a contact (lab::contact_views from engine::ContactView:
+// i = index_i, j = index_j, point = contact_point, normal, force = force_i, the three ratios;
+// wall contacts left out). The ratios are the engine's: value / cap, 0 where the cap is 0 (the
+// law then holds the value at 0 as well).
 
 #include <cstdint>
 
@@ -9,7 +12,7 @@
 
 namespace granlab::measurements {
 
-struct ContactView {
+struct MeasuredContact {
   std::uint32_t i = 0;  // first particle index
   std::uint32_t j = 0;  // second particle index (i != j; each touching pair listed once)
   Vec3 point;           // contact point [m]
@@ -25,15 +28,8 @@ struct ContactView {
 // "Limit fractions").
 inline constexpr double kLimitRatio = 0.99;
 
-// value / cap, with a zero cap (μ = 0, β = 0 or F_n = 0) read as 0 when the value is 0 too
-// (nothing is mobilised) and as 1 (at the limit) when it is not.
-constexpr double mobilisation_ratio(double value_abs, double cap) {
-  if (cap > 0.0) return value_abs / cap;
-  return value_abs > 0.0 ? 1.0 : 0.0;
-}
-
-constexpr bool at_sliding_limit(const ContactView& c) { return c.sliding_ratio > kLimitRatio; }
-constexpr bool at_rolling_limit(const ContactView& c) { return c.rolling_ratio > kLimitRatio; }
-constexpr bool at_twisting_limit(const ContactView& c) { return c.twisting_ratio > kLimitRatio; }
+constexpr bool at_sliding_limit(const MeasuredContact& c) { return c.sliding_ratio > kLimitRatio; }
+constexpr bool at_rolling_limit(const MeasuredContact& c) { return c.rolling_ratio > kLimitRatio; }
+constexpr bool at_twisting_limit(const MeasuredContact& c) { return c.twisting_ratio > kLimitRatio; }
 
 }  // namespace granlab::measurements
