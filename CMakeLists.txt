@@ -25,10 +25,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
-# Warnings only: they never change the generated code.
+# Warnings only: they never change the generated code. (-Wno-psabi: the packs of core/pack.hpp
+# are passed by value between inline functions only; GCC's note that a wide vector's ABI
+# differs without AVX concerns calls across compilers, which never happen.)
 add_library(granlab_warnings INTERFACE)
 target_compile_options(granlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion $<$<BOOL:${GRANLAB_WERROR}>:-Werror>)
+                       -Wno-sign-conversion -Wno-psabi $<$<BOOL:${GRANLAB_WERROR}>:-Werror>)
 
 # Code generation: these flags change results, so every module and every test is built with
 # the same ones (each module passes them on to whatever links it).

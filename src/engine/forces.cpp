@@ -31,7 +31,8 @@ bool pair_range(const PairPass<Ledger, Dashpots> pass, std::size_t begin, std::s
   std::size_t k = begin;
   if constexpr (W > 1)
     for (; k + W <= end; k += W) {
-      const Gap<Pack<W>> g = pass.template gaps<W>(k);
+      constexpr int P = W > 1 ? W : 4;  // (W = 1: this branch is discarded, but its types are formed)
+      const Gap<Pack<P>> g = pass.template gaps<P>(k);
       for (int l = 0; l < W; ++l) {
         pass.track(k + l, g.touching[l]);
         batch.push_if(g.touching[l], static_cast<std::uint32_t>(k + l), lane(g.d, l), g.dist2[l]);

@@ -181,9 +181,10 @@ TEST(PairPass, Packs4MatchOneByOneWithLedgerAndDashpots) { expect_packs_match_on
 TEST(PairPass, Packs8MatchOneByOne) { expect_packs_match_one_by_one<8, false, false>(3); }
 TEST(PairPass, Packs8MatchOneByOneWithLedgerAndDashpots) { expect_packs_match_one_by_one<8, true, true>(4); }
 TEST(PairPass, ThisBuildsWidthMatchesOneByOne) {
+  constexpr int W = kPackWidth > 1 ? kPackWidth : 4;  // (the branch below is formed at W = 1 too)
   if constexpr (kPackWidth > 1) {
-    expect_packs_match_one_by_one<kPackWidth, true, false>(5);
-    expect_packs_match_one_by_one<kPackWidth, false, true>(6);
+    expect_packs_match_one_by_one<W, true, false>(5);
+    expect_packs_match_one_by_one<W, false, true>(6);
   } else {
     GTEST_SKIP() << "this build evaluates every contact one by one (kPackWidth = 1)";
   }
