@@ -3,6 +3,7 @@
 // applied and then visible in the physics and the summary. The stage comes from the state file
 // itself, so a renamed file cannot mislabel it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -59,9 +60,11 @@ std::string read(const fs::path& p) { return granlab::testing::read_file(p); }
 class RestartFrom : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = granlab::testing::scratch_dir("restart_base");
+    // one per process: ctest runs each test of the suite in its own process, in parallel
+    dir_ = granlab::testing::scratch_dir("restart_base_" + std::to_string(::getpid()));
     run_to(tiny(), dir_, "", "isotropic");
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static fs::path dir_;
 };
 fs::path RestartFrom::dir_;
