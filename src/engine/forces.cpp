@@ -20,34 +20,6 @@
 
 namespace granlab::engine {
 
-namespace {
-// Pairs [begin, end) of the table: the gap test (W candidates at once where packs are built),
-// the contact bookkeeping, and the touching contacts into the batch that runs the law on them.
-// Returns whether an overlap exceeded the blow-up limit.
-template <bool Ledger, bool Dashpots>
-bool pair_range(const PairPass<Ledger, Dashpots> pass, std::size_t begin, std::size_t end) {
-  constexpr int W = kPackWidth;
-  PairBatch<W, PairPass<Ledger, Dashpots>> batch(pass);
-  std::size_t k = begin;
-  if constexpr (W > 1)
-    for (; k + W <= end; k += W) {
-      constexpr int P = W > 1 ? W : 4;  // (W = 1: this branch is discarded, but its types are formed)
-      const Gap<Pack<P>> g = pass.template gaps<P>(k);
-      for (int l = 0; l < W; ++l) {
-        pass.track(k + l, g.touching[l]);
-        batch.push_if(g.touching[l], static_cast<std::uint32_t>(k + l), lane(g.d, l), g.dist2[l]);
-      }
-    }
-  for (; k < end; ++k) {
-    const Gap<double> g = pass.gap(k);
-    pass.track(k, g.touching);
-    batch.push_if(g.touching, static_cast<std::uint32_t>(k), g.d, g.dist2);
-  }
-  return batch.finish();
-}
-
-}  // namespace
-
 template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
   PairTable& t = pairs_;
@@ -76,7 +48,7 @@ void Simulation::evaluate_pairs(double dt_eval) {
     const std::size_t b_begin = blocks * me / threads, b_end = blocks * (me + 1) / threads;
     for (std::size_t b = b_begin; b < b_end; ++b) {
       const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
-      bad |= pair_range(pass, begin, end) ? 1 : 0;
+      bad |= pair_range<kPackWidth>(pass, begin, end) ? 1 : 0;
       if constexpr (Ledger) {
         contact::Dissipation sum{};
         for (std::size_t k = begin; k < end; ++k)

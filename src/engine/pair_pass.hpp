@@ -3,8 +3,9 @@
 // the gap test, the contact bookkeeping (a contact that opened loses its history, a new one
 // gets its parameters once), and the contact law (src/contact) for one touching contact or for
 // W of them at once on packs of W lanes (core/pack.hpp), which gives each contact the bits of
-// the one-contact law. Internal to the engine; a header so that the pack path can be tested
-// lane by lane against the one-contact path (tests/engine/test_pair_pass.cpp).
+// the one-contact law; and pair_range, the loop over a range of the table. Internal to the
+// engine; a header so that the pack path can be tested entry by entry against the one-contact
+// path (tests/engine/test_pair_pass.cpp).
 
 #include <algorithm>
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include "core/box.hpp"
 #include "core/pack.hpp"
 #include "engine/contact_table.hpp"
+#include "engine/pair_batch.hpp"
 
 namespace granlab::engine {
 
@@ -130,5 +132,28 @@ struct PairPass {
     return any_lane(m.u_n > max_overlap_fraction * select(rj < ri, rj, ri));  // as std::min
   }
 };
+
+// Pairs [begin, end) of the table, W lanes per pack (forces.cpp uses kPackWidth): the gap test
+// (W candidates at once when W > 1), the contact bookkeeping, and the touching contacts into
+// the batch that runs the law on them. Returns whether an overlap exceeded the blow-up limit.
+template <int W, bool Ledger, bool Dashpots>
+bool pair_range(const PairPass<Ledger, Dashpots> pass, std::size_t begin, std::size_t end) {
+  PairBatch<W, PairPass<Ledger, Dashpots>> batch(pass);
+  std::size_t k = begin;
+  if constexpr (W > 1)
+    for (; k + W <= end; k += W) {
+      const Gap<Pack<W>> g = pass.template gaps<W>(k);
+      for (int l = 0; l < W; ++l) {
+        pass.track(k + l, g.touching[l]);
+        batch.push_if(g.touching[l], static_cast<std::uint32_t>(k + l), lane(g.d, l), g.dist2[l]);
+      }
+    }
+  for (; k < end; ++k) {
+    const Gap<double> g = pass.gap(k);
+    pass.track(k, g.touching);
+    batch.push_if(g.touching, static_cast<std::uint32_t>(k), g.d, g.dist2);
+  }
+  return batch.finish();
+}
 
 }  // namespace granlab::engine

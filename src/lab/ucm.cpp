@@ -85,6 +85,97 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
 
 }  // namespace
 
+namespace {
+
+// Layer k (1-based k + 1): its spheres at random non-overlapping positions above the assembly,
+// added to the session (the first layer creates the simulation).
+void add_layer(LabSession& s, const PreparationInputs& in, std::size_t k,
+               const std::vector<double>& layer_r, double layer_solids, double r_max) {
+  const AssemblyConfig& A = in.assembly;
+  const PreparationConfig& P = in.preparation;
+  const double Lx = A.box_x, Ly = A.box_y;
+  const std::size_t count = layer_r.size();
+  // Generated at random non-overlapping positions above the assembly, at the generation
+  // solid fraction (at least one largest diameter high).
+  const double base = s.has_simulation() ? s.sim().wall(WallId::z_hi).position : 0.0;
+  const double height =
+      std::max(layer_solids / (P.generation_solid_fraction * Lx * Ly), 2.05 * r_max);
+  const Region region{Vec3{0, 0, base}, Vec3{Lx, Ly, base + height}};
+  std::vector<Vec3> old_x;
+  std::vector<double> old_r;
+  if (s.has_simulation()) {
+    old_x = s.sim().particles().x;
+    old_r = s.sim().particles().radius;
+  }
+  PlacementOptions opt;
+  opt.seed = in.seed * 1000003ULL + k + 1;
+  const std::vector<Vec3> pos = place_spheres(layer_r, region, old_x, old_r, opt);
+
+  if (!s.has_simulation()) {
+    engine::ParticleSet ps;
+    for (std::size_t q = 0; q < count; ++q)
+      ps.add_particle(pos[q], layer_r[q], A.density, static_cast<int>(k + 1));
+    Box box{Vec3{0, 0, 0}, Vec3{Lx, Ly, base + height}, {false, false, false}};
+    s.set_simulation(engine::Simulation(std::move(ps), box, preparation_engine_config(in)));
+  } else {
+    engine::Simulation& sim = s.sim();
+    sim.set_wall_position(WallId::z_hi, base + height);
+    std::vector<engine::Simulation::NewParticle> add;
+    for (std::size_t q = 0; q < count; ++q)
+      add.push_back({pos[q], layer_r[q], A.density, static_cast<int>(k + 1), {}, {}});
+    sim.add_particles(add);
+    sim.reset_ledger();  // the preparation's ledger restarts with each layer
+  }
+}
+
+// The whole assembly compressed to layer k's target void ratio, then brought to equilibrium;
+// the layer's report. `solids`: V_solids of the layers so far [m³].
+void compact_layer(LabSession& s, const PreparationInputs& in, std::size_t k, double solids,
+                   std::int64_t step0, std::chrono::steady_clock::time_point t0) {
+  const PreparationConfig& P = in.preparation;
+  const double Lx = in.assembly.box_x, Ly = in.assembly.box_y;
+  const std::string stage = io::stage_names::layer(k + 1);
+  // Compress the whole assembly to the layer's target void ratio, then equilibrium.
+  const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
+  const double top = s.sim().wall(WallId::z_hi).position;
+  std::string compaction_ended = "target";
+  if (target_top < top) {
+    if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
+                    in.engine.servo_relaxation, 2000)) {
+      compaction_ended = "jammed";
+      s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
+                         "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
+                         "Pa, stopped moving); compaction stopped there",
+                         stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
+                         P.void_ratios[k], P.vertical_stress));
+    }
+  } else {
+    compaction_ended = "generated below the target";
+    s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
+                       "compacted",
+                       stage, top * Lx * Ly / solids - 1.0, P.void_ratios[k]));
+  }
+  const std::int64_t compaction_steps = s.sim().step_count() - step0;
+  EquilibriumCriteria eq;
+  eq.ratio = P.equilibrium_ratio;
+  eq.stress_scale = P.vertical_stress;
+  eq.motion = P.equilibrium_motion;
+  eq.max_steps = P.equilibrium_max_steps;
+  StageReport r = equilibrate(s, stage, eq);
+  r.steps = s.sim().step_count() - step0;
+  r.compaction_steps = compaction_steps;
+  r.compaction_ended = compaction_ended;
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.detail = fmt::format("e = {:.4f} (target {:.4f}); {}",
+                         s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
+                         P.void_ratios[k], r.detail);
+  s.reports.push_back(r);
+  s.emit_row(stage);
+}
+
+}  // namespace
+
 void prepare_ucm(LabSession& s, const PreparationInputs& in) {
   const AssemblyConfig& A = in.assembly;
   const PreparationConfig& P = in.preparation;
@@ -105,7 +196,6 @@ void prepare_ucm(LabSession& s, const PreparationInputs& in) {
   for (std::size_t k = 0; k < layers; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t step0 = s.has_simulation() ? s.sim().step_count() : 0;
-    const std::string stage = io::stage_names::layer(k + 1);
     // Layer k: N/layers spheres; the first layers take the remainder.
     const std::size_t count = N / layers + (k < N % layers ? 1 : 0);
     const std::vector<double> layer_r(radii.begin() + static_cast<std::ptrdiff_t>(first),
@@ -114,76 +204,9 @@ void prepare_ucm(LabSession& s, const PreparationInputs& in) {
     double layer_solids = 0.0;
     for (double r : layer_r) layer_solids += sphere_volume(r);
 
-    // Generated at random non-overlapping positions above the assembly, at the generation
-    // solid fraction (at least one largest diameter high).
-    const double base = s.has_simulation() ? s.sim().wall(WallId::z_hi).position : 0.0;
-    const double height =
-        std::max(layer_solids / (P.generation_solid_fraction * Lx * Ly), 2.05 * r_max);
-    const Region region{Vec3{0, 0, base}, Vec3{Lx, Ly, base + height}};
-    std::vector<Vec3> old_x;
-    std::vector<double> old_r;
-    if (s.has_simulation()) {
-      old_x = s.sim().particles().x;
-      old_r = s.sim().particles().radius;
-    }
-    PlacementOptions opt;
-    opt.seed = in.seed * 1000003ULL + k + 1;
-    const std::vector<Vec3> pos = place_spheres(layer_r, region, old_x, old_r, opt);
-
-    if (!s.has_simulation()) {
-      engine::ParticleSet ps;
-      for (std::size_t q = 0; q < count; ++q)
-        ps.add_particle(pos[q], layer_r[q], A.density, static_cast<int>(k + 1));
-      Box box{Vec3{0, 0, 0}, Vec3{Lx, Ly, base + height}, {false, false, false}};
-      s.set_simulation(engine::Simulation(std::move(ps), box, preparation_engine_config(in)));
-    } else {
-      engine::Simulation& sim = s.sim();
-      sim.set_wall_position(WallId::z_hi, base + height);
-      std::vector<engine::Simulation::NewParticle> add;
-      for (std::size_t q = 0; q < count; ++q)
-        add.push_back({pos[q], layer_r[q], A.density, static_cast<int>(k + 1), {}, {}});
-      sim.add_particles(add);
-      sim.reset_ledger();  // the preparation's ledger restarts with each layer
-    }
+    add_layer(s, in, k, layer_r, layer_solids, r_max);
     solids += layer_solids;
-
-    // Compress the whole assembly to the layer's target void ratio, then equilibrium.
-    const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
-    const double top = s.sim().wall(WallId::z_hi).position;
-    std::string compaction_ended = "target";
-    if (target_top < top) {
-      if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
-                      in.engine.servo_relaxation, 2000)) {
-        compaction_ended = "jammed";
-        s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
-                           "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
-                           "Pa, stopped moving); compaction stopped there",
-                           stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
-                           P.void_ratios[k], P.vertical_stress));
-      }
-    } else {
-      compaction_ended = "generated below the target";
-      s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
-                         "compacted",
-                         stage, top * Lx * Ly / solids - 1.0, P.void_ratios[k]));
-    }
-    const std::int64_t compaction_steps = s.sim().step_count() - step0;
-    EquilibriumCriteria eq;
-    eq.ratio = P.equilibrium_ratio;
-    eq.stress_scale = P.vertical_stress;
-    eq.motion = P.equilibrium_motion;
-    eq.max_steps = P.equilibrium_max_steps;
-    StageReport r = equilibrate(s, stage, eq);
-    r.steps = s.sim().step_count() - step0;
-    r.compaction_steps = compaction_steps;
-    r.compaction_ended = compaction_ended;
-    r.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.detail = fmt::format("e = {:.4f} (target {:.4f}); {}",
-                           s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
-                           P.void_ratios[k], r.detail);
-    s.reports.push_back(r);
-    s.emit_row(stage);
+    compact_layer(s, in, k, solids, step0, t0);
   }
 }
 

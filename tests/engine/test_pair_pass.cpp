@@ -1,7 +1,7 @@
-// The engine's pair pass (engine/pair_pass.hpp, engine/pair_batch.hpp) on packs of W lanes gives
-// every table entry the bits of its one-contact path: the gap test, the bookkeeping of contacts
-// that open and close, the law with its history, forces, flags and dissipation, and the
-// blow-up flag. Over many steps of random particles, for every pack width a build can use
+// The engine's pair loop (pair_range of engine/pair_pass.hpp, with engine/pair_batch.hpp) on packs
+// of W lanes gives every table entry the bits of its one-contact path: the gap test, the
+// bookkeeping of contacts that open and close, the law with its history, forces, flags and
+// dissipation, and the blow-up flag. Over many steps of random particles, for every pack width a build can use
 // (4 and 8 compile on any target) and for the width this build runs (kPackWidth).
 
 #include <gtest/gtest.h>
@@ -107,27 +107,18 @@ bool one_by_one(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
   return bad;
 }
 
-// As the engine's loop (forces.cpp): the gap test W at a time, the batch of packs of W.
+// The gap test W candidates at a time gives the one-candidate bits.
 template <int W, bool Ledger, bool Dashpots>
-bool in_packs(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
-  PairBatch<W, PairPass<Ledger, Dashpots>> batch(pass);
-  std::size_t k = 0;
-  for (; k + W <= n; k += W) {
+void expect_gaps_match(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
+  for (std::size_t k = 0; k + W <= n; k += W) {
     const Gap<Pack<W>> g = pass.template gaps<W>(k);
     for (int l = 0; l < W; ++l) {
-      const Gap<double> one = pass.gap(k + l);  // the gap test gives the one-candidate bits
-      EXPECT_TRUE(same_bits(one.d, lane(g.d, l)) && same_bits(one.dist2, g.dist2[l]) &&
-                  one.touching == g.touching[l]);
-      pass.track(k + l, g.touching[l]);
-      batch.push_if(g.touching[l], static_cast<std::uint32_t>(k + l), lane(g.d, l), g.dist2[l]);
+      const Gap<double> one = pass.gap(k + l);
+      ASSERT_TRUE(same_bits(one.d, lane(g.d, l)) && same_bits(one.dist2, g.dist2[l]) &&
+                  one.touching == g.touching[l])
+          << "candidate " << k + l;
     }
   }
-  for (; k < n; ++k) {
-    const Gap<double> g = pass.gap(k);
-    pass.track(k, g.touching);
-    batch.push_if(g.touching, static_cast<std::uint32_t>(k), g.d, g.dist2);
-  }
-  return batch.finish();
 }
 
 template <int W, bool Ledger, bool Dashpots>
@@ -143,7 +134,8 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
   for (int step = 0; step < 150; ++step) {
     c.move(g, dt);
     const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n);
-    const bool bad_packed = in_packs<W>(c.pass<Ledger, Dashpots>(packed, dt), n);
+    expect_gaps_match<W>(c.pass<Ledger, Dashpots>(packed, dt), n);
+    const bool bad_packed = pair_range<W>(c.pass<Ledger, Dashpots>(packed, dt), 0, n);
     EXPECT_EQ(bad_scalar, bad_packed);
     ASSERT_TRUE(same_bytes(scalar.active, packed.active)) << "step " << step;
     ASSERT_TRUE(same_bytes(scalar.flags, packed.flags)) << "step " << step;
