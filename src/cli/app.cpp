@@ -16,19 +16,6 @@ namespace granlab::cli {
 
 namespace {
 
-extern "C" void on_interrupt(int signal) { g_interrupt_signal = signal; }
-
-// SIGINT and SIGTERM are recorded; the running stage stops at its next chunk of steps
-// (core/interrupt.hpp) and the command exits with 128 + the signal.
-void install_interrupt_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_interrupt;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
 // "filesystem error: cannot create directories: Permission denied [/x]" → the cause only.
 std::string filesystem_cause(const std::filesystem::filesystem_error& e) {
   std::string what = e.what();
@@ -63,7 +50,6 @@ int run_app(int argc, char** argv) {
   add_theory_command(app, status);
   add_bench_command(app, status);
   add_figure_command(app, status);
-  install_interrupt_handlers();
   runs::die_with_campaign_parent();  // a campaign's worker ends with its campaign
   try {
     app.parse(argc, argv);

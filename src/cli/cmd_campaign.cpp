@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/python_script.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "runs/campaign.hpp"
 #include "runs/campaign_runner.hpp"
 
@@ -34,6 +35,7 @@ void add_campaign_command(CLI::App& app, int& status) {
   cmd->add_flag("--no-figures", a->no_figures, "do not draw the runs' PNG plots at the end");
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   cmd->callback([a, &status] {
+    install_interrupt_handlers();  // the stages poll it: Ctrl-C and SIGTERM stop cleanly
     // Every run's config is resolved (and refused with its name) before any work starts.
     const runs::CampaignSpec spec = runs::read_campaign_file(a->file);
     runs::CampaignOptions opt;

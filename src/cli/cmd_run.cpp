@@ -12,6 +12,7 @@
 #include "cli/omp_wait.hpp"
 #include "cli/python_script.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/stage_names.hpp"
 #include "lab/lab_config.hpp"
 #include "runs/lab_run.hpp"
@@ -40,6 +41,7 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: engine.threads of the config)")
       ->check(CLI::Range(0, 1024));
   cmd->callback([a, &status] {
+    install_interrupt_handlers();  // the stages poll it: Ctrl-C and SIGTERM stop cleanly
     // Everything is checked before any work starts.
     const lab::LabConfig cfg =
         a->config.empty()

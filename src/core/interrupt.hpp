@@ -1,7 +1,8 @@
 #pragma once
-// Interruption by SIGINT or SIGTERM: the command line installs a handler that records the
-// signal (cli/app.cpp); the loops that run for long poll it between chunks of steps and stop
-// with an Error of kind `interrupted`, so that every file written so far stays complete.
+// Interruption by SIGINT or SIGTERM: the commands whose long loops poll for it (`run`,
+// `campaign`) install a handler that records the signal; the loops poll it between chunks of
+// steps and stop with an Error of kind `interrupted`, so that every file written so far stays
+// complete. The same signal a second time acts at once (its default action): Ctrl-C twice quits.
 
 #include <csignal>
 #include <string>
@@ -13,6 +14,21 @@ namespace granlab {
 inline volatile std::sig_atomic_t g_interrupt_signal = 0;  // 0, or the signal received
 
 inline int interrupt_signal() { return g_interrupt_signal; }
+
+extern "C" inline void granlab_on_interrupt(int signal) {
+  if (g_interrupt_signal == signal) {  // the same signal again (Ctrl-C twice): stop now
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  g_interrupt_signal = signal;
+}
+
+// SIGINT and SIGTERM recorded from now on (for a process whose loops poll them).
+inline void install_interrupt_handlers() {
+  std::signal(SIGINT, granlab_on_interrupt);
+  std::signal(SIGTERM, granlab_on_interrupt);
+}
 
 // Throws Error(kind interrupted) naming the signal and `where`, if a signal was received.
 inline void throw_if_interrupted(const std::string& where) {

@@ -474,7 +474,19 @@ void run_lab(const LabConfig& cfg, const RunOptions& opt) {
   const StartPoint start = start_of(opt, cfg);
   prepare_folder(opt);
   write_resolved_config(fs::path(opt.out_dir), cfg, opt);
-  LabRun(cfg, opt, t0).run(start);
+  try {
+    LabRun(cfg, opt, t0).run(start);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::interrupted) throw;
+    // Where to start again: the newest state this run saved (saved_state.hpp).
+    const fs::path dir(opt.out_dir);
+    for (const char* state : {"isotropic.state", "prepared.state"})
+      if (fs::exists(dir / state))
+        throw Error(fmt::format("{}; to go on from the last saved state: granlab run CONFIG --from {}",
+                                e.what(), (dir / state).string()),
+                    ErrorKind::interrupted);
+    throw;
+  }
 }
 
 }  // namespace granlab::runs

@@ -34,13 +34,18 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-// Runs `granlab ARGS` with stdout and stderr captured to files in `dir`.
-inline CommandResult run_granlab(const std::string& args, const std::filesystem::path& dir) {
-  const std::string cmd = std::string(GRANLAB_BINARY) + " " + args + " > " +
-                          (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
+// Runs the shell command `command` with stdout and stderr captured to files in `dir`.
+inline CommandResult run_command(const std::string& command, const std::filesystem::path& dir) {
+  const std::string cmd = command + " > " + (dir / "stdout.txt").string() + " 2> " +
+                          (dir / "stderr.txt").string();
   const int rc = std::system(cmd.c_str());
   return CommandResult{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, read_file(dir / "stdout.txt"),
                        read_file(dir / "stderr.txt")};
+}
+
+// Runs `granlab ARGS` with stdout and stderr captured to files in `dir`.
+inline CommandResult run_granlab(const std::string& args, const std::filesystem::path& dir) {
+  return run_command(std::string(GRANLAB_BINARY) + " " + args, dir);
 }
 
 }  // namespace granlab::testing
