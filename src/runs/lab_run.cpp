@@ -246,6 +246,23 @@ void add_shear_results(io::RunSummary& sum, const ShearSeries& shear,
   sum.inertial_number_max = i_max;
 }
 
+// --force: the outputs of the run the folder held are removed before this one writes any, so a
+// rerun that is stopped early never leaves the old summary, snapshots or warnings beside its own
+// partial files. The summary goes first (the folder then no longer reads as a finished run);
+// a state given as --from stays.
+void clear_previous_run(const fs::path& d, const std::string& from_state) {
+  std::error_code ec;
+  const fs::path keep = from_state.empty() ? fs::path() : fs::weakly_canonical(from_state, ec);
+  for (const char* f : {"summary.json", "warnings.txt", "snapshots.pvd", "history.csv", "fabric.csv",
+                        "psd.csv", "fig_shear.png", "fig_energy.png", "fig_volumetric.png",
+                        "prepared.state", "isotropic.state"}) {
+    const fs::path p = d / f;
+    if (!keep.empty() && fs::exists(p) && fs::weakly_canonical(p, ec) == keep) continue;
+    fs::remove(p);
+  }
+  fs::remove_all(d / "snapshots");
+}
+
 void prepare_folder(const RunOptions& o) {
   if (o.out_dir.empty()) throw Error("run: no output folder given");
   const fs::path d(o.out_dir);
@@ -255,6 +272,7 @@ void prepare_folder(const RunOptions& o) {
     throw Error(fmt::format("run: {} already holds a run (history.csv); choose another --out "
                             "or pass --force to overwrite it",
                             o.out_dir));
+  if (o.force) clear_previous_run(d, o.from_state);
   fs::create_directories(d / "snapshots");
 }
 

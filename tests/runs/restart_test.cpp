@@ -154,6 +154,30 @@ TEST_F(RestartFrom, TheSameConfigRestartsWithNothingApplied) {
   EXPECT_TRUE(r.applied.empty());
 }
 
+TEST_F(RestartFrom, AForcedRerunClearsTheOldRunsOutputsButNotItsStartingState) {
+  // A folder holding an old run's outputs, rerun with --force from the isotropic state inside
+  // it: the old summary, warnings and snapshots are gone before the new run writes, the state
+  // it starts from stays.
+  const fs::path d = granlab::testing::scratch_dir("restart_force");
+  fs::copy_file(dir_ / "isotropic.state", d / "isotropic.state");
+  fs::create_directories(d / "snapshots");
+  granlab::testing::write_file(d / "snapshots" / "particles_007.vtu", "old");
+  granlab::testing::write_file(d / "summary.json", "{\"title\": \"old\"}");
+  granlab::testing::write_file(d / "warnings.txt", "old warning\n");
+  granlab::testing::write_file(d / "history.csv", "old\n");
+  RunOptions o;
+  o.out_dir = d.string();
+  o.from_state = (d / "isotropic.state").string();
+  o.force = true;
+  o.progress = false;
+  o.stop_after = "";
+  run_lab(read_lab_config_text(tiny(), "tiny.toml"), o);
+  EXPECT_FALSE(fs::exists(d / "snapshots" / "particles_007.vtu"));
+  EXPECT_TRUE(fs::exists(d / "isotropic.state"));
+  EXPECT_EQ(read(d / "summary.json").find("\"old\""), std::string::npos);
+  EXPECT_EQ(read(d / "history.csv").rfind("old\n", 0), std::string::npos);
+}
+
 TEST(RestartState, AnEngineCheckpointWithoutALabLabelIsNoLabState) {
   const fs::path d = granlab::testing::scratch_dir("restart_foreign");
   granlab::testing::write_file(d / "x.state", "GRNLCKPT but not really");
