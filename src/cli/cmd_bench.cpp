@@ -145,7 +145,8 @@ void add_bench_command(CLI::App& app, int& status) {
                   "default test at 10x the paper's rate)")
       ->needs(lab);
   packing->excludes(lab);
-  cmd->add_option("--steps", opts->steps, "number of timed steps")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", opts->steps, "number of timed steps")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
   cmd->add_option("--threads", opts->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   cmd->callback([opts, &status] {
     if (opts->packing.empty() && opts->lab_state.empty())

@@ -161,6 +161,8 @@ std::vector<Case> cases() {
       {"bench without a packing or state", nothing, "bench --steps 10", kInput, "bench"},
       {"bench with zero steps", file("p.txt", kPacking), "bench --packing {d}/p.txt --steps 0", kInput,
        "--steps"},
+      {"bench with 1e26 steps", file("p.txt", kPacking),
+       "bench --packing {d}/p.txt --steps 99999999999999999999999999", kInput, "--steps"},
       {"figure of no such number", nothing, "figure 99 --runs {d} --out {d}/fig", kInput, "99"},
       // --- output folder ---
       {"output folder is a file", both(config(tiny()), file("out", "x")), run, kInput, "is not a folder"},
