@@ -1,0 +1,105 @@
+// A campaign killed while its workers run — the parent alone by SIGKILL (its workers must die
+// with it: PR_SET_PDEATHSIG), or the parent by SIGTERM (it stops and reaps them) — leaves no
+// worker behind, and the same command then finishes it with the results of a campaign that
+// was never stopped: every run's history.csv byte for byte.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "support/run_granlab.hpp"
+#include "support/tiny_lab.hpp"
+
+namespace fs = std::filesystem;
+using granlab::testing::read_file;
+using granlab::testing::run_command;
+using granlab::testing::write_file;
+
+namespace {
+
+// Two runs of a shear long enough (about 5 s each) to be killed while running.
+void write_campaign(const fs::path& dir) {
+  write_file(dir / "tiny.toml",
+             granlab::testing::tiny_lab_config("ctc", "0.3", "snapshot_strains = []\nfigures = false\n"));
+  write_file(dir / "c.toml",
+             "[campaign]\nname = \"kill\"\njobs = 2\n[base]\nfile = \"tiny.toml\"\n"
+             "[matrix]\n\"model.beta\" = [0.0, 0.3]\n");
+}
+
+std::string campaign(const fs::path& dir) {
+  return std::string(GRANLAB_BINARY) + " campaign " + (dir / "c.toml").string() + " --out " +
+         (dir / "out").string() + " --quiet --no-figures";
+}
+
+// Whether any process still has `needle` in its command line.
+bool any_process_with(const std::string& needle) {
+  for (const auto& p : fs::directory_iterator("/proc")) {
+    const std::string name = p.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(p.path() / "cmdline", std::ios::binary);
+    std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmd.find(needle) != std::string::npos && std::to_string(::getpid()) != name) return true;
+  }
+  return false;
+}
+
+void expect_resume_equals_uninterrupted(const char* signal, const std::string& tag) {
+  const fs::path ref = granlab::testing::scratch_dir("campaign_kill_ref_" + tag);
+  write_campaign(ref);
+  ASSERT_EQ(run_command(campaign(ref), ref).status, 0);
+
+  const fs::path d = granlab::testing::scratch_dir("campaign_kill_" + tag);
+  write_campaign(d);
+  // The campaign in the background; the parent alone is signalled once both runs are going.
+  const std::string start = campaign(d) + " & echo $! > " + (d / "pid").string();
+  ASSERT_EQ(std::system(("(" + start + ") > /dev/null 2>&1").c_str()), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (read_file(d / "out" / "campaign.log").find("start run") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(read_file(d / "out" / "campaign.log").find("finished run"), std::string::npos)
+      << "the runs ended before the signal: make the shear longer";
+  const pid_t parent = std::stoi(read_file(d / "pid"));
+  ASSERT_EQ(::kill(parent, std::string(signal) == "KILL" ? SIGKILL : SIGTERM), 0);
+  // No worker of this campaign survives its parent for long.
+  const std::string folder = (d / "out").string();
+  bool gone = false;
+  for (int k = 0; k < 100 && !gone; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    gone = !any_process_with(folder);
+  }
+  EXPECT_TRUE(gone) << "a worker of " << folder << " outlived its campaign (" << signal << ")";
+  EXPECT_EQ(read_file(d / "out" / "campaign.log").find("finished run"), std::string::npos)
+      << "a run finished after its campaign was stopped";
+
+  // The same command finishes it, with the uninterrupted campaign's results.
+  const auto again = run_command(campaign(d), d);
+  ASSERT_EQ(again.status, 0) << again.err;
+  for (const char* run : {"beta0", "beta0.3"}) {
+    const fs::path a = ref / "out" / "runs" / run, b = d / "out" / "runs" / run;
+    ASSERT_TRUE(fs::exists(a / "summary.json")) << run;
+    ASSERT_TRUE(fs::exists(b / "summary.json")) << run;
+    EXPECT_EQ(read_file(a / "history.csv"), read_file(b / "history.csv")) << run;
+    EXPECT_EQ(read_file(a / "fabric.csv"), read_file(b / "fabric.csv")) << run;
+  }
+}
+
+}  // namespace
+
+namespace {
+TEST(CampaignKill, ParentKilledAloneLeavesNoWorkerAndResumesToTheSameResults) {
+  expect_resume_equals_uninterrupted("KILL", "kill");
+}
+
+TEST(CampaignKill, ParentTerminatedReapsItsWorkersAndResumesToTheSameResults) {
+  expect_resume_equals_uninterrupted("TERM", "term");
+}
+
+}  // namespace
