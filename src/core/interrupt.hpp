@@ -2,9 +2,11 @@
 // Interruption by SIGINT or SIGTERM: the commands whose long loops poll for it (`run`,
 // `campaign`) install a handler that records the signal; the loops poll it between chunks of
 // steps and stop with an Error of kind `interrupted`, so that every file written so far stays
-// complete. The same signal a second time acts at once (its default action): Ctrl-C twice quits.
+// complete. The same signal again a second or more later acts at once (its default action):
+// Ctrl-C twice quits.
 
 #include <csignal>
+#include <ctime>
 #include <string>
 
 #include "core/error.hpp"
@@ -15,12 +17,19 @@ inline volatile std::sig_atomic_t g_interrupt_signal = 0;  // 0, or the signal r
 
 inline int interrupt_signal() { return g_interrupt_signal; }
 
+inline volatile std::sig_atomic_t g_interrupt_second = 0;  // monotonic second of the first signal
+
+// The same signal again at least a second later (Ctrl-C twice) acts at once; a copy that comes
+// with the first (a tool that signals the process and then its group) is the same request.
 extern "C" inline void granlab_on_interrupt(int signal) {
-  if (g_interrupt_signal == signal) {  // the same signal again (Ctrl-C twice): stop now
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  if (g_interrupt_signal == signal && now.tv_sec - g_interrupt_second >= 1) {
     std::signal(signal, SIG_DFL);
     std::raise(signal);
     return;
   }
+  if (g_interrupt_signal == 0) g_interrupt_second = static_cast<std::sig_atomic_t>(now.tv_sec);
   g_interrupt_signal = signal;
 }
 
