@@ -39,13 +39,14 @@ inline void install_interrupt_handlers() {
   std::signal(SIGTERM, granlab_on_interrupt);
 }
 
-// Throws Error(kind interrupted) naming the signal and `where`, if a signal was received.
-inline void throw_if_interrupted(const std::string& where) {
+// The Error (kind interrupted) naming the signal received and `where`. A loop polls
+// interrupt_signal() and builds this only once it is set:
+//   if (interrupt_signal() != 0) throw interrupted_error(fmt::format("at step {}", n));
+inline Error interrupted_error(const std::string& where) {
   const int s = g_interrupt_signal;
-  if (s == 0) return;
-  throw Error(std::string("interrupted by ") + (s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "a signal") +
-                  " " + where,
-              ErrorKind::interrupted);
+  return Error(std::string("interrupted by ") +
+                   (s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "a signal") + " " + where,
+               ErrorKind::interrupted);
 }
 
 }  // namespace granlab

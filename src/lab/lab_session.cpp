@@ -32,7 +32,8 @@ void LabSession::advance(const std::string& stage, std::int64_t n) {
   while (n > 0) {
     const std::int64_t to_row = every - sim().step_count() % every;
     const std::int64_t chunk = std::min(n, to_row);
-    throw_if_interrupted(fmt::format("at step {} ({})", sim().step_count(), stage));
+    if (interrupt_signal() != 0)
+      throw interrupted_error(fmt::format("at step {} ({})", sim().step_count(), stage));
     sim().step(chunk);
     n -= chunk;
     if (sim().step_count() % every == 0) emit_row(stage);

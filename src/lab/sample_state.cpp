@@ -41,7 +41,7 @@ double servo_error(const engine::Simulation& sim) {
 
 namespace {
 std::vector<measurements::MeasuredContact> pair_views(const engine::Simulation& sim,
-                                                  std::vector<Vec3>* all_forces) {
+                                                      std::vector<Vec3>* all_forces) {
   std::vector<measurements::MeasuredContact> views;
   views.reserve(sim.contact_count());
   sim.for_each_contact([&](const engine::ContactView& c) {

@@ -81,7 +81,8 @@ void shear_stage(LabSession& s) {
     std::int64_t next = std::min(total, (k / row_every + 1) * row_every);
     for (std::int64_t q : snaps)
       if (q > k && q < next) next = q;
-    throw_if_interrupted(fmt::format("at step {} (shear, {} of {} steps)", sim.step_count(), k, total));
+    if (interrupt_signal() != 0)
+      throw interrupted_error(fmt::format("at step {} (shear, {} of {} steps)", sim.step_count(), k, total));
     sim.step(next - k);
     k = next;
     const bool row = (k % row_every == 0) || k == total ||

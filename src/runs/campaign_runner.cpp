@@ -13,7 +13,7 @@
 #include "core/interrupt.hpp"
 #include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
-#include "io/text_file.hpp"
+#include "core/atomic_file.hpp"
 #include "runs/saved_state.hpp"
 #include "runs/worker_pool.hpp"
 
@@ -274,7 +274,7 @@ void Campaign::open_output() {
   lock_ = lock_campaign_folder(out_);  // before anything in it is cleared or written
   fs::create_directories(out_ / "runs");
   fs::create_directories(out_ / "prepared");
-  io::write_text_file_atomic((out_ / "campaign.resolved.toml").string(), campaign_resolved_toml(spec_));
+  write_file_atomic((out_ / "campaign.resolved.toml").string(), campaign_resolved_toml(spec_));
   log_.open(out_ / "campaign.log", std::ios::app);
   note(fmt::format("campaign {} ({}): {} runs, {} finished earlier, {} to run, {} preparations to make; "
                    "jobs = {}, threads_per_job = {}",
@@ -382,16 +382,15 @@ void Campaign::stop_workers() {
   write_csv();
   note(fmt::format("campaign {} interrupted; stopped {}; run the same command again to resume",
                    spec_.name, stopped.empty() ? std::string("no worker") : fmt::format("{}", fmt::join(stopped, ", "))));
-  throw_if_interrupted(fmt::format("(campaign {}: {} worker(s) stopped, their runs left pending)",
-                                   spec_.name, stopped.size()));
-  throw Error("campaign: stopped without an interruption", ErrorKind::interrupted);  // not reached
+  throw interrupted_error(fmt::format("(campaign {}: {} worker(s) stopped, their runs left pending)",
+                                      spec_.name, stopped.size()));
 }
 
 void Campaign::launch(Task& t) {
   fs::remove_all(t.dir);  // a half-finished folder is cleared
   fs::create_directories(t.dir);
-  io::write_text_file_atomic((t.dir / "config.toml").string(), t.config_text);
-  if (t.is_prep) io::write_text_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
+  write_file_atomic((t.dir / "config.toml").string(), t.config_text);
+  if (t.is_prep) write_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
   t.pid = spawn_worker(opt_.binary, t.args, (t.dir / "run.log").string());
   t.started = Clock::now();
   t.state = Task::running;
@@ -454,7 +453,7 @@ void Campaign::write_csv() const {
     const auto m = messages_.find(r.name);
     csv.append(",").append(m == messages_.end() ? std::string() : csv_field(m->second)).append("\n");
   }
-  io::write_text_file_atomic((out_ / "campaign.csv").string(), csv);
+  write_file_atomic((out_ / "campaign.csv").string(), csv);
 }
 
 void Campaign::progress() {

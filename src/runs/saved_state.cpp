@@ -50,26 +50,38 @@ void save_lab_state(const engine::Simulation& sim, const std::string& file, cons
   sim.save(file, state_label(stage, cfg));
 }
 
-std::string saved_state_stage(const std::string& state_file) {
-  std::string label;
+namespace {
+
+// The label's lines of a saved lab state and its stage (one read of the file).
+struct SavedLabel {
+  std::vector<std::pair<std::string, std::string>> lines;
+  std::string stage;
+};
+
+SavedLabel read_saved_label(const std::string& state_file) {
+  SavedLabel out;
   try {
-    label = engine::read_checkpoint_label(state_file);
+    out.lines = label_lines(engine::read_checkpoint_label(state_file));
   } catch (const Error& e) {
     throw Error(fmt::format("{}: not a saved lab state ({})", state_file, e.what()));
   }
-  const auto lines = label_lines(label);
-  const std::string stage = lines.empty() || lines.front().first != "stage" ? "" : unquoted(lines.front().second);
-  if (stage != stage_names::prepared && stage != stage_names::isotropic)
+  if (!out.lines.empty() && out.lines.front().first == "stage") out.stage = unquoted(out.lines.front().second);
+  if (out.stage != stage_names::prepared && out.stage != stage_names::isotropic)
     throw Error(fmt::format("{}: a granlab checkpoint, but not a saved lab state (it names no stage "
                             "'{}' or '{}')",
                             state_file, stage_names::prepared, stage_names::isotropic));
-  return stage;
+  return out;
 }
+
+}  // namespace
+
+std::string saved_state_stage(const std::string& state_file) { return read_saved_label(state_file).stage; }
 
 Restart check_restart(const std::string& state_file, const lab::LabConfig& cfg) {
   Restart r;
-  r.stage = saved_state_stage(state_file);
-  const auto saved = label_lines(engine::read_checkpoint_label(state_file));
+  const SavedLabel label = read_saved_label(state_file);
+  r.stage = label.stage;
+  const auto& saved = label.lines;
   const auto wanted = label_lines(state_label(r.stage, cfg));
   std::map<std::string, std::string> config(wanted.begin(), wanted.end());
   std::map<std::string, std::string> state(saved.begin(), saved.end());
