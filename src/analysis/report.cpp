@@ -9,7 +9,7 @@
 #include "analysis/run_results.hpp"
 #include "analysis/trends.hpp"
 #include "core/error.hpp"
-#include "io/text_file.hpp"
+#include "core/atomic_file.hpp"
 #include "measurements/void_ratio.hpp"
 
 namespace granlab::analysis {
@@ -96,7 +96,7 @@ std::string write_report(const std::vector<RunInfo>& runs, const std::string& ru
       for (const auto& p : f.pngs) md += fmt::format("![Fig. {}]({})\n\n", f.figure, p);
   }
   const std::string path = (std::filesystem::path(out_dir) / "report.md").string();
-  io::write_text_file_atomic(path, md);
+  write_file_atomic(path, md);
   return path;
 }
 

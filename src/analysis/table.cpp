@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "io/text_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace granlab::analysis {
 
@@ -134,7 +134,7 @@ void CsvOut::row(const std::vector<std::string>& cells) {
   text_ += '\n';
 }
 
-void CsvOut::close() { io::write_text_file_atomic(path_, text_); }
+void CsvOut::close() { write_file_atomic(path_, text_); }
 
 std::string num(double value) {
   if (!std::isfinite(value)) return "nan";

@@ -10,7 +10,7 @@
 #include <variant>
 
 #include "core/error.hpp"
-#include "io/text_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace granlab::io {
 
@@ -251,7 +251,7 @@ std::string run_summary_json(const RunSummary& summary) {
 }
 
 void write_run_summary(const std::string& path, const RunSummary& summary) {
-  write_text_file_atomic(path, run_summary_json(summary));
+  write_file_atomic(path, run_summary_json(summary));
 }
 
 RunSummary parse_run_summary(const std::string& text, const std::string& source) {

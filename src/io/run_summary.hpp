@@ -82,7 +82,7 @@ struct RunSummary {
 
 // The summary as JSON text (two-space indent, a trailing newline).
 std::string run_summary_json(const RunSummary& summary);
-// Write summary.json atomically (write_text_file_atomic).
+// Write summary.json atomically (core/atomic_file.hpp).
 void write_run_summary(const std::string& path, const RunSummary& summary);
 
 // Parse summary.json text; `source` names it in error messages. Throws granlab::Error on

@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
-#include "io/text_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace granlab::io {
 
@@ -176,7 +176,7 @@ void write_vtu(const std::string& path, const ParticleSnapshot& s) {
     offsets[i] = static_cast<std::int64_t>(i + 1);
   }
   const std::vector<std::uint8_t> types(n, vtk_vertex);
-  write_text_file_atomic(path,
+  write_file_atomic(path,
                          unstructured_grid(s.position_m, conn, offsets, types, attributes, pd));
 }
 
@@ -197,7 +197,7 @@ void write_box_vtu(const std::string& path, Vec3 lo, Vec3 hi) {
   std::vector<std::int64_t> offsets(12);
   for (std::size_t e = 0; e < 12; ++e) offsets[e] = static_cast<std::int64_t>(2 * (e + 1));
   const std::vector<std::uint8_t> types(12, vtk_line);
-  write_text_file_atomic(path, unstructured_grid(corners, conn, offsets, types, "", ""));
+  write_file_atomic(path, unstructured_grid(corners, conn, offsets, types, "", ""));
 }
 
 void PvdCollection::add(double time_or_strain, const std::string& file_relative, int part) {
@@ -218,7 +218,7 @@ void PvdCollection::write(const std::string& path) const {
                        e.time, e.part, xml_attribute(e.file));
   xml += "  </Collection>\n";
   xml += "</VTKFile>\n";
-  write_text_file_atomic(path, xml);
+  write_file_atomic(path, xml);
 }
 
 }  // namespace granlab::io

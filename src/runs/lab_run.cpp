@@ -13,7 +13,7 @@
 #include "io/history_csv.hpp"
 #include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
-#include "io/text_file.hpp"
+#include "core/atomic_file.hpp"
 #include "io/vtu_writer.hpp"
 #include "lab/preparation.hpp"
 #include "lab/psd.hpp"
@@ -83,7 +83,7 @@ void write_psd(const fs::path& file, const engine::Simulation& sim, const Psd& p
   for (const auto& row : curve)
     text += fmt::format("{:.10g},{:.10g},{:.10g}\n", row.diameter_m, row.percent_finer,
                         psd_percent_finer(psd, row.diameter_m));
-  io::write_text_file_atomic(file.string(), text);
+  write_file_atomic(file.string(), text);
 }
 
 // The shearing curve, kept for the summary.
@@ -140,7 +140,7 @@ void write_snapshot(const fs::path& dir, int index, double strain, const engine:
     csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:.6g},{:.6g},{},{}\n", P.id[k],
                        P.x[k].x, P.x[k].y, P.x[k].z, P.radius[k], P.layer[k], disp[k].x,
                        disp[k].y, disp[k].z, contacts[k], sliding[k]);
-  io::write_text_file_atomic((dir / fmt::format("particles_{:03}.csv", index)).string(), csv);
+  write_file_atomic((dir / fmt::format("particles_{:03}.csv", index)).string(), csv);
   pvd.add(strain, "snapshots/" + name);
   const std::string box_name = fmt::format("box_{:03}.vtu", index);
   const auto b = wall_box(sim);
@@ -295,7 +295,7 @@ StartPoint start_of(const RunOptions& opt, const LabConfig& cfg) {
 }
 
 void write_resolved_config(const fs::path& dir, const LabConfig& cfg, const RunOptions& opt) {
-  io::write_text_file_atomic(
+  write_file_atomic(
       (dir / "config.resolved.toml").string(),
       cfg.resolved.to_toml("granlab: the resolved configuration of this run (every key, with "
                            "the value in force)\n" +
@@ -473,7 +473,7 @@ void LabRun::write_warnings() {
   if (s_.warnings.empty()) return;
   std::string text;
   for (const auto& w : s_.warnings) text += w + "\n";
-  io::write_text_file_atomic((dir_ / "warnings.txt").string(), text);
+  write_file_atomic((dir_ / "warnings.txt").string(), text);
 }
 
 }  // namespace
