@@ -13,7 +13,6 @@
 #include "contact/motion.hpp"
 #include "contact/params.hpp"
 #include "core/pack.hpp"
-#include "engine/pair_batch.hpp"
 #include "engine/pair_pass.hpp"
 #include "engine/reduction.hpp"
 #include "engine/simulation.hpp"

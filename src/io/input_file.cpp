@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 
 std::string read_input_file(const std::string& path, const std::string& what,
                             std::uintmax_t max_bytes) {
+  if (path.empty()) throw Error(fmt::format("no {} file given", what));
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (path.empty()) throw Error(fmt::format("no {} file given", what));
   if (!fs::exists(st)) throw Error(fmt::format("{}: no such {} file", path, what));
   if (fs::is_directory(st))
     throw Error(fmt::format("{}: is a folder, not a {} file", path, what));

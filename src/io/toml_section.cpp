@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.hpp"
