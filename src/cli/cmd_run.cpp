@@ -1,6 +1,7 @@
 // `granlab run [CONFIG.toml] [--out DIR] [--from STATE] [--force] [--threads N]` — one
 // virtual-laboratory test (UCM preparation, isotropic compression, CTC or PSC) into a run
-// folder; with no CONFIG, the embedded default test. `granlab config` prints and checks configs.
+// folder; with no CONFIG, the embedded default test. `granlab run --resume DIR` continues a
+// stopped run from its checkpoint. `granlab config` prints and checks configs.
 
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "cli/python_script.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
 #include "lab/lab_config.hpp"
 #include "runs/lab_run.hpp"
@@ -23,7 +25,7 @@ void add_run_command(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("run", "Run a virtual-laboratory test (preparation, isotropic "
                                         "compression, CTC or PSC shearing)");
   struct Args {
-    std::string config, out, from, stop_after;
+    std::string config, out, from, stop_after, resume;
     bool force = false, no_figures = false, quiet = false;
     int threads = 0;
   };
@@ -33,9 +35,15 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_option("--from", a->from,
                   "start from a saved DIR/prepared.state or DIR/isotropic.state");
   cmd->add_flag("--force", a->force, "write into a folder that already holds a run");
+  auto* resume = cmd->add_option("--resume", a->resume,
+                                 "continue the stopped run in DIR from its newest valid "
+                                 "checkpoint (its own config.resolved.toml; no CONFIG)")
+                   ->type_name("DIR");
   cmd->add_option("--stop-after", a->stop_after,
                   "stop once the prepared or isotropic state is saved")
       ->check(CLI::IsMember({io::stage_names::prepared, io::stage_names::isotropic}));
+  for (const char* other : {"config", "--out", "--from", "--force", "--stop-after"})
+    resume->excludes(other);
   cmd->add_flag("--no-figures", a->no_figures, "do not draw the PNG plots");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: engine.threads of the config)")
@@ -43,13 +51,20 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->callback([a, &status] {
     install_interrupt_handlers();  // the stages poll it: Ctrl-C and SIGTERM stop cleanly
     // Everything is checked before any work starts.
+    const std::string resumed_config =
+        (std::filesystem::path(a->resume) / "config.resolved.toml").string();
+    if (!a->resume.empty() && !std::filesystem::exists(resumed_config))
+      throw Error(fmt::format("--resume {}: not a run folder (it has no config.resolved.toml)",
+                              a->resume));
     const lab::LabConfig cfg =
-        a->config.empty()
-            ? lab::read_lab_config_text(lab::embedded_default_test(),
-                                               "(embedded default test)")
+        !a->resume.empty() ? lab::read_lab_config_file(resumed_config)
+        : a->config.empty()
+            ? lab::read_lab_config_text(lab::embedded_default_test(), "(embedded default test)")
             : lab::read_lab_config_file(a->config);
     runs::RunOptions opt;
-    opt.out_dir = !a->out.empty() ? a->out
+    opt.resume = !a->resume.empty();
+    opt.out_dir = opt.resume ? a->resume
+                  : !a->out.empty() ? a->out
                   : a->config.empty()
                       ? std::string("runs/default")
                       : "runs/" + std::filesystem::path(a->config).stem().string();
@@ -63,7 +78,9 @@ void add_run_command(CLI::App& app, int& status) {
     std::fprintf(stderr, "granlab run: %s -> %s (%d threads)\n", cfg.title.c_str(),
                  opt.out_dir.c_str(), omp_get_max_threads());
     runs::run_lab(cfg, opt);
-    if (cfg.output.figures && !a->no_figures && opt.stop_after.empty()) {
+    // The plots of a sheared run (not of one stopped after its preparation or isotropic stage).
+    if (cfg.output.figures && !a->no_figures &&
+        io::read_run_summary(opt.out_dir + "/summary.json").sheared()) {
       try {
         run_python_script("run_figures.py", {opt.out_dir});
       } catch (const Error& e) {

@@ -1,15 +1,18 @@
 // Save / restore of the full engine state to a binary file (same build and machine: raw
 // little-endian images of trivially copyable structs). The file is a header — magic, version,
-// payload size, checksum of the payload — and the payload, whose first item is the caller's
-// label (text, e.g. the lab's stage and inputs); it is written in one atomic, durable write
+// payload size, checksum of the payload — and the payload, whose first items are the caller's
+// label (text, e.g. the lab's stage and inputs) and data (bytes, e.g. the lab run's record of
+// where its stages are, runs/run_record.hpp); it is written in one atomic, durable write
 // (core/atomic_file.hpp) and refused whole, naming the file, when any of it does not check.
 //
 // Saved: config, box, walls, ledger, step and build counters, every particle array (incl. the
 // last forces, needed for the next half-kick) and every active contact by ids with params and
 // history, and with the last forces, torques and flags (what a measurement reads between
-// steps). On restore the neighbour lists are rebuilt and the histories adopted by ids; as no
-// contact is ever missed, the trajectory does not depend on when lists are built, so the
-// continuation is bit-identical (tests/engine/test_checkpoint.cpp).
+// steps), and the frame of the last neighbour build (positions, box and wall positions then).
+// On restore the neighbour lists are rebuilt from that frame and the histories adopted by ids:
+// the lists, the particle order, the contact table's order and the step of the next build are
+// those of the run that never stopped, so the continuation is bit-identical, sums over
+// contacts included (tests/engine/test_checkpoint.cpp).
 
 #include <cstdint>
 #include <cstring>
@@ -17,6 +20,8 @@
 #include <fstream>
 #include <string_view>
 #include <type_traits>
+
+#include "core/byte_record.hpp"
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -27,8 +32,9 @@ namespace granlab::engine {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'R', 'N', 'L', 'C', 'K', 'P', 'T'};
-// 2: contact records carry the last forces; 3: FIRE; 4: payload size, checksum and label
-constexpr std::uint32_t kVersion = 4;
+// 2: contact records carry the last forces; 3: FIRE; 4: payload size, checksum and label;
+// 5: the caller's data after the label, the last build's frame, records without hidden padding
+constexpr std::uint32_t kVersion = 5;
 constexpr std::size_t kHeader = sizeof kMagic + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
 
 // FNV-1a, 64 bits: any changed, missing or added byte of the payload changes it (with
@@ -42,39 +48,17 @@ std::uint64_t checksum(std::string_view bytes) {
   return h;
 }
 
-// The payload, built in memory (then written with its header in one atomic write).
-class Writer {
- public:
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <class T>
-  void put_vec(const std::vector<T>& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    put<std::uint64_t>(v.size());
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-  void put_text(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    bytes_ += s;
-  }
-  // Header (magic, version, payload size, checksum) + payload.
-  std::string file() const {
-    std::string out(kMagic, sizeof kMagic);
-    auto add = [&](const auto& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); };
-    add(kVersion);
-    add(static_cast<std::uint64_t>(bytes_.size()));
-    add(checksum(bytes_));
-    return out + bytes_;
-  }
+// Header (magic, version, payload size, checksum) + payload.
+std::string checkpoint_file(const std::string& payload) {
+  std::string out(kMagic, sizeof kMagic);
+  auto add = [&](const auto& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  add(kVersion);
+  add(static_cast<std::uint64_t>(payload.size()));
+  add(checksum(payload));
+  return out + payload;
+}
 
- private:
-  std::string bytes_;
-};
-
-// The whole file, its header checked before anything of it is used.
+// The whole file, its header checked before anything of it is used; then its payload.
 class Reader {
  public:
   explicit Reader(const std::string& path) : path_(path) {
@@ -89,13 +73,12 @@ class Reader {
         std::memcmp(head.data(), kMagic, sizeof kMagic) != 0)
       fail("is not a granlab checkpoint");
     if (in.gcount() < static_cast<std::streamsize>(kHeader)) fail("is truncated (in its header)");
-    std::uint32_t version;
     std::uint64_t size, sum;
-    std::memcpy(&version, head.data() + 8, sizeof version);
+    std::memcpy(&version_, head.data() + 8, sizeof version_);
     std::memcpy(&size, head.data() + 12, sizeof size);
     std::memcpy(&sum, head.data() + 20, sizeof sum);
-    if (version != kVersion)
-      fail("has version " + std::to_string(version) + ", this build reads version " +
+    if (version_ != kVersion)
+      fail("has version " + std::to_string(version_) + ", this build reads version " +
            std::to_string(kVersion) + " (make the state again with this build)");
     const auto file_size = std::filesystem::file_size(path, ec);
     if (ec || file_size != kHeader + size)
@@ -106,53 +89,30 @@ class Reader {
     if (static_cast<std::uint64_t>(in.gcount()) != size) fail("is truncated");
     if (checksum(bytes_) != sum) fail("is corrupt (its checksum does not match its contents)");
   }
-  template <class T>
-  T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    T v{};
-    take(&v, sizeof(T));
-    return v;
-  }
-  template <class T>
-  std::vector<T> get_vec() {
-    const auto n = get<std::uint64_t>();
-    if (n > (bytes_.size() - at_) / sizeof(T)) fail("is corrupt (an array runs past its end)");
-    std::vector<T> v(n);
-    take(v.data(), n * sizeof(T));
-    return v;
-  }
-  std::string get_text() {
-    const auto n = get<std::uint64_t>();
-    if (n > bytes_.size() - at_) fail("is corrupt (a text runs past its end)");
-    std::string s(bytes_.data() + at_, n);
-    at_ += n;
-    return s;
-  }
+  ByteReader payload() const { return ByteReader(bytes_, "checkpoint '" + path_ + "'"); }
   [[noreturn]] void fail(const std::string& what) const {
     throw Error("checkpoint '" + path_ + "' " + what);
   }
 
  private:
-  void take(void* out, std::size_t n) {
-    if (n > bytes_.size() - at_) fail("is corrupt (it ends early)");
-    std::memcpy(out, bytes_.data() + at_, n);
-    at_ += n;
-  }
   std::string path_;
   std::string bytes_;
-  std::size_t at_ = 0;
+  std::uint32_t version_ = 0;
 };
 
 }  // namespace
 
 std::string read_checkpoint_label(const std::string& path) {
-  Reader r(path);
+  const Reader file(path);
+  ByteReader r = file.payload();
   return r.get_text();
 }
 
-void Simulation::save(const std::string& path, const std::string& label) const {
-  Writer w;
+void Simulation::save(const std::string& path, const std::string& label,
+                      const std::string& data) const {
+  ByteWriter w;
   w.put_text(label);
+  w.put_text(data);
   w.put(cfg_);
   w.put(box_);
   w.put(walls_);
@@ -162,6 +122,8 @@ void Simulation::save(const std::string& path, const std::string& label) const {
   w.put(skin_);
   w.put(fire_);
   w.put(affine_axis_);
+  w.put<std::uint8_t>(damping_zero_ ? 1 : 0);  // whether the damping terms are known +0 (skipped)
+  w.put<std::uint8_t>(warned_dt_ ? 1 : 0);     // the time-step warning was given
   w.put(P_.next_id());
   w.put_vec(P_.x);
   w.put_vec(P_.v);
@@ -179,13 +141,22 @@ void Simulation::save(const std::string& path, const std::string& label) const {
   w.put_vec(P_.damping_torque);
   w.put_vec(pairs_.records(P_.id));
   w.put_vec(wall_contacts_.records(P_.id));
-  write_file_atomic(path, w.file());
+  // The last build's frame (version 5): the restored lists are then those lists, and the next
+  // build comes at the same step, so even the particle order and the contact table's order
+  // (sums over contacts) are those of a run that never stopped.
+  w.put_vec(tracker_.reference());
+  w.put(box_at_build_);
+  w.put(wall_pos_at_build_);
+  write_file_atomic(path, checkpoint_file(w.bytes()));
 }
 
-Simulation Simulation::restore(const std::string& path, std::string* label) {
-  Reader r(path);
+Simulation Simulation::restore(const std::string& path, std::string* label, std::string* data) {
+  const Reader file(path);
+  ByteReader r = file.payload();
   std::string text = r.get_text();
+  std::string bytes = r.get_text();
   if (label) *label = std::move(text);
+  if (data) *data = std::move(bytes);
   const auto cfg = r.get<SimulationConfig>();
   const auto box = r.get<Box>();
   const auto walls = r.get<std::array<walls::Wall, walls::kWallCount>>();
@@ -195,6 +166,8 @@ Simulation Simulation::restore(const std::string& path, std::string* label) {
   const auto skin = r.get<double>();
   const auto fire = r.get<FireState>();
   const auto affine_axis = r.get<int>();
+  const bool damping_zero = r.get_bool();
+  const bool warned_dt = r.get_bool();
   ParticleSet ps;
   ps.set_next_id(r.get<ParticleId>());
   ps.x = r.get_vec<Vec3>();
@@ -213,11 +186,15 @@ Simulation Simulation::restore(const std::string& path, std::string* label) {
   ps.damping_torque = r.get_vec<Vec3>();
   const auto pair_history = r.get_vec<ContactRecord>();
   const auto wall_history = r.get_vec<ContactRecord>();
+  const auto x_at_build = r.get_vec<Vec3>();
+  const auto box_at_build = r.get<Box>();
+  const auto wall_pos_at_build = r.get<std::array<double, walls::kWallCount>>();
+  r.expect_end();
   const std::size_t n = ps.id.size();
   for (std::size_t len : {ps.x.size(), ps.v.size(), ps.w.size(), ps.radius.size(), ps.mass.size(),
                           ps.inv_mass.size(), ps.inertia.size(), ps.inv_inertia.size(),
                           ps.layer.size(), ps.force.size(), ps.torque.size(),
-                          ps.damping_force.size(), ps.damping_torque.size()})
+                          ps.damping_force.size(), ps.damping_torque.size(), x_at_build.size()})
     if (len != n) r.fail("has inconsistent particle arrays");
 
   SimulationConfig c = cfg;
@@ -231,8 +208,11 @@ Simulation Simulation::restore(const std::string& path, std::string* label) {
   sim.skin_ = skin;
   sim.fire_ = fire;
   sim.affine_axis_ = affine_axis;
+  sim.damping_zero_ = damping_zero;
+  sim.warned_dt_ = warned_dt;
   sim.update_box_from_walls();
-  sim.rebuild_tables(pair_history, wall_history);  // wall sums come with the saved walls
+  sim.rebuild_tables(Simulation::BuildFrame{x_at_build, box_at_build, wall_pos_at_build},
+                     pair_history, wall_history);
   return sim;
 }
 

@@ -36,7 +36,7 @@ std::vector<ContactRecord> PairTable::records(std::span<const ParticleId> ids) c
   std::vector<ContactRecord> recs;
   for (std::size_t k = 0; k < size(); ++k) {
     if (!active[k]) continue;
-    recs.push_back({ids[i[k]], ids[j[k]], flags[k], params[k], state[k], out[k]});
+    recs.push_back({ids[i[k]], ids[j[k]], params[k], state[k], out[k], flags[k], {}});
   }
   std::sort(recs.begin(), recs.end());
   return recs;
@@ -96,7 +96,7 @@ std::vector<ContactRecord> WallContactTable::records(std::span<const ParticleId>
   std::vector<ContactRecord> recs;
   for (std::size_t k = 0; k < size(); ++k) {
     if (!active[k]) continue;
-    recs.push_back({ids[p[k]], wall[k], flags[k], params[k], state[k], out[k]});
+    recs.push_back({ids[p[k]], wall[k], params[k], state[k], out[k], flags[k], {}});
   }
   std::sort(recs.begin(), recs.end());
   return recs;

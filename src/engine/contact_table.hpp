@@ -36,14 +36,19 @@ struct ContactForces {
 struct ContactRecord {
   ParticleId a = 0;
   std::uint64_t b = 0;
-  std::uint8_t flags = 0;
   contact::ContactParams params;
   contact::ContactState state;
   ContactForces forces;
+  std::uint8_t flags = 0;
+  std::uint8_t unused[7]{};  // the padding made explicit and zero: a saved record's bytes are
+                             // all its values (checkpoints of one state are byte-identical)
   friend bool operator<(const ContactRecord& l, const ContactRecord& r) {
     return l.a != r.a ? l.a < r.a : l.b < r.b;
   }
 };
+static_assert(sizeof(ContactRecord) == 2 * 8 + sizeof(contact::ContactParams) +
+                                           sizeof(contact::ContactState) + sizeof(ContactForces) + 8,
+              "ContactRecord has hidden padding");
 
 // The springs and limits the law reads at every step (contact::for_each_spring_param), in one
 // cache line: a hot copy of part of a pair's ContactParams (PairTable::set_params keeps both).

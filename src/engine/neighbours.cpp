@@ -19,27 +19,31 @@ void Simulation::rebuild_neighbours(bool allow_sort, bool sort_now) {
     const auto order = neighbour::morton_order(P_.x, P_.id, box_, 2.0 * r_max + skin_);
     P_.permute(order);
   }
-  rebuild_tables(pair_history, wall_history);
+  std::array<double, walls::kWallCount> wall_pos{};
+  for (int q = 0; q < walls::kWallCount; ++q) wall_pos[q] = walls_[q].position;
+  rebuild_tables(BuildFrame{P_.x, box_, wall_pos}, pair_history, wall_history);
   ++builds_;
 }
 
-void Simulation::rebuild_tables(const std::vector<ContactRecord>& pair_history,
+void Simulation::rebuild_tables(const BuildFrame& at,
+                                const std::vector<ContactRecord>& pair_history,
                                 const std::vector<ContactRecord>& wall_history) {
-  const auto pairs = neighbour::find_pairs(P_.x, P_.radius, box_, skin_);
+  const auto pairs = neighbour::find_pairs(at.x, P_.radius, at.box, skin_);
   pairs_.rebuild(pairs, P_.id, pair_history);
 
   std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates;
   for (std::size_t i = 0; i < P_.size(); ++i) {
     for (int q = 0; q < walls::kWallCount; ++q) {
       if (!walls_[q].enabled) continue;
-      const double gap = walls::centre_distance(static_cast<walls::WallId>(q), walls_[q].position, P_.x[i]);
+      const double gap = walls::centre_distance(static_cast<walls::WallId>(q), at.wall_pos[q], at.x[i]);
       if (gap - P_.radius[i] < skin_)
         candidates.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint8_t>(q));
     }
   }
   wall_contacts_.rebuild(std::move(candidates), P_.id, wall_history);
-  tracker_.reset(P_.x);
-  for (int q = 0; q < walls::kWallCount; ++q) wall_pos_at_build_[q] = walls_[q].position;
+  tracker_.reset(at.x);
+  box_at_build_ = at.box;
+  wall_pos_at_build_ = at.wall_pos;
 }
 
 }  // namespace granlab::engine

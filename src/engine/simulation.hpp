@@ -127,9 +127,12 @@ class Simulation {
   // --- checkpoint ----------------------------------------------------------------------------
   // Binary file of the full state (particles, contact histories, walls, ledger, step count,
   // config). A restored run continues bit-identically to an uninterrupted one.
-  // `label`: the caller's text saved inside the file (restore gives it back).
-  void save(const std::string& path, const std::string& label = {}) const;
-  static Simulation restore(const std::string& path, std::string* label = nullptr);
+  // `label`: the caller's text saved inside the file, `data`: the caller's bytes (e.g. the lab
+  // run's record, runs/run_record.hpp); restore gives both back.
+  void save(const std::string& path, const std::string& label = {},
+            const std::string& data = {}) const;
+  static Simulation restore(const std::string& path, std::string* label = nullptr,
+                            std::string* data = nullptr);
 
  private:
   struct RestoreTag {};
@@ -154,7 +157,14 @@ class Simulation {
   // (sort_now: new particles); never when cfg.sort_every = 0. Any order gives the same
   // trajectory.
   void rebuild_neighbours(bool allow_sort, bool sort_now = false);  // neighbours.cpp
-  void rebuild_tables(const std::vector<ContactRecord>& pair_history,
+  // What a build is made from: the positions, the box and the wall positions then (a restore
+  // passes the saved ones of the last build, so that its lists are the same lists).
+  struct BuildFrame {
+    std::span<const Vec3> x;
+    Box box;
+    std::array<double, walls::kWallCount> wall_pos;
+  };
+  void rebuild_tables(const BuildFrame& at, const std::vector<ContactRecord>& pair_history,
                       const std::vector<ContactRecord>& wall_history);
   template <bool Ledger, bool Dashpots> void evaluate_pairs(double dt_eval);  // forces.cpp
   template <bool Ledger> void evaluate_walls(double dt_eval);
@@ -196,6 +206,7 @@ class Simulation {
   WallContactTable wall_contacts_;
   neighbour::DisplacementTracker tracker_;
   std::array<double, walls::kWallCount> wall_pos_at_build_{};
+  Box box_at_build_{};  // the box the lists were built in
   double skin_ = 0.0;
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;

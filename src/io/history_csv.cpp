@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <utility>
 
@@ -51,11 +52,15 @@ constexpr double two_pow_63 = 9223372036854775808.0;
 Cell::Cell(unsigned long v) : value(checked_unsigned(v)) {}
 Cell::Cell(unsigned long long v) : value(checked_unsigned(v)) {}
 
-HistoryWriter::HistoryWriter(const std::string& path, std::vector<Column> columns, bool overwrite)
-    : path_(path), columns_(std::move(columns)) {
-  if (columns_.empty()) throw Error(fmt::format("{}: a history needs at least one column", path));
+namespace {
+
+// The header line of `columns` (checked: non-empty, unique names without comma, quote or
+// line break).
+std::string header_line(const std::string& path, const std::vector<Column>& columns) {
+  if (columns.empty()) throw Error(fmt::format("{}: a history needs at least one column", path));
   std::set<std::string> seen;
-  for (const auto& c : columns_) {
+  std::string header;
+  for (const auto& c : columns) {
     if (c.name.empty() || c.name.find_first_of(",\"\r\n") != std::string::npos)
       throw Error(
           fmt::format("{}: column name '{}' must be non-empty, without comma, quote or "
@@ -63,7 +68,41 @@ HistoryWriter::HistoryWriter(const std::string& path, std::vector<Column> column
                       path, c.name));
     if (!seen.insert(c.name).second)
       throw Error(fmt::format("{}: column '{}' appears twice", path, c.name));
+    header += (header.empty() ? "" : ",") + c.name;
   }
+  return header + '\n';
+}
+
+}  // namespace
+
+HistoryWriter::HistoryWriter(const std::string& path, std::vector<Column> columns, ContinueAt at)
+    : path_(path), columns_(std::move(columns)), rows_(at.rows), bytes_(at.bytes) {
+  const std::string header = header_line(path, columns_);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(fmt::format("{}: cannot continue the history: {}", path, ec.message()));
+  if (size < at.bytes || at.bytes < header.size())
+    throw Error(fmt::format("{}: cannot continue the history: it has {} bytes, its checkpoint "
+                            "says {}",
+                            path, size, at.bytes));
+  file_ = std::fopen(path.c_str(), "r+");
+  if (file_ == nullptr)
+    throw Error(fmt::format("{}: cannot open the file: {}", path, std::strerror(errno)));
+  std::string head(header.size(), '\0');
+  if (std::fread(head.data(), 1, head.size(), file_) != head.size() || head != header)
+    throw Error(fmt::format("{}: cannot continue the history: its header is not this run's", path));
+  std::fclose(file_);
+  file_ = nullptr;
+  std::filesystem::resize_file(path, at.bytes, ec);
+  if (ec) throw Error(fmt::format("{}: cannot cut the history back: {}", path, ec.message()));
+  file_ = std::fopen(path.c_str(), "a");
+  if (file_ == nullptr)
+    throw Error(fmt::format("{}: cannot open the file: {}", path, std::strerror(errno)));
+}
+
+HistoryWriter::HistoryWriter(const std::string& path, std::vector<Column> columns, bool overwrite)
+    : path_(path), columns_(std::move(columns)) {
+  const std::string header = header_line(path, columns_);
   // "x" (C11, glibc): fail if the file exists, atomically with its creation.
   file_ = std::fopen(path.c_str(), overwrite ? "w" : "wx");
   if (file_ == nullptr) {
@@ -72,11 +111,9 @@ HistoryWriter::HistoryWriter(const std::string& path, std::vector<Column> column
       throw Error(fmt::format("{}: the file exists already; refusing to overwrite it", path));
     throw Error(fmt::format("{}: cannot create the file: {}", path, std::strerror(err)));
   }
-  std::string header;
-  for (const auto& c : columns_) header += (header.empty() ? "" : ",") + c.name;
-  header += '\n';
   if (std::fputs(header.c_str(), file_) < 0 || std::fflush(file_) != 0)
     throw Error(fmt::format("{}: writing the header failed", path));
+  bytes_ = header.size();
 }
 
 HistoryWriter::~HistoryWriter() {
@@ -87,7 +124,8 @@ HistoryWriter::HistoryWriter(HistoryWriter&& other) noexcept
     : path_(std::move(other.path_)),
       columns_(std::move(other.columns_)),
       file_(std::exchange(other.file_, nullptr)),
-      rows_(other.rows_) {}
+      rows_(other.rows_),
+      bytes_(other.bytes_) {}
 
 HistoryWriter& HistoryWriter::operator=(HistoryWriter&& other) noexcept {
   if (this != &other) {
@@ -96,6 +134,7 @@ HistoryWriter& HistoryWriter::operator=(HistoryWriter&& other) noexcept {
     columns_ = std::move(other.columns_);
     file_ = std::exchange(other.file_, nullptr);
     rows_ = other.rows_;
+    bytes_ = other.bytes_;
   }
   return *this;
 }
@@ -146,6 +185,7 @@ void HistoryWriter::row(std::span<const Cell> cells) {
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     throw Error(fmt::format("{}: writing row {} failed (disk full?)", path_, rows_ + 1));
   ++rows_;
+  bytes_ += line.size();
 }
 
 void HistoryWriter::close() {

@@ -79,6 +79,15 @@ class HistoryWriter {
   // comma, quote or line break. An existing file is an error unless `overwrite`. Errors throw
   // granlab::Error naming the path.
   HistoryWriter(const std::string& path, std::vector<Column> columns, bool overwrite = false);
+  // Continue an existing history whose first `bytes` bytes are its header and `rows` rows (a
+  // run resumed from its checkpoint, runs/run_record.hpp): the file is cut back to that
+  // length (rows written after the checkpoint go) and appended to. Throws granlab::Error
+  // naming the path when it is shorter or its header is not this one.
+  struct ContinueAt {
+    std::uint64_t bytes = 0;
+    long rows = 0;
+  };
+  HistoryWriter(const std::string& path, std::vector<Column> columns, ContinueAt at);
   ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
@@ -97,12 +106,14 @@ class HistoryWriter {
   const std::string& path() const { return path_; }
   const std::vector<Column>& columns() const { return columns_; }
   long rows_written() const { return rows_; }
+  std::uint64_t bytes_written() const { return bytes_; }  // the header included
 
  private:
   std::string path_;
   std::vector<Column> columns_;
   std::FILE* file_ = nullptr;
   long rows_ = 0;
+  std::uint64_t bytes_ = 0;
 };
 
 }  // namespace granlab::io

@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -8,7 +7,7 @@
 namespace granlab::lab {
 
 StageReport equilibrate(LabSession& s, const std::string& stage, const EquilibriumCriteria& c) {
-  const auto t0 = std::chrono::steady_clock::now();
+  std::int64_t& steps = s.cursor.equilibrium_steps;  // 0, or where a checkpoint stopped
   StageReport r;
   r.name = stage;
   if (!(c.stress_scale > 0.0)) throw Error("internal: equilibrium needs a stress scale > 0");
@@ -19,10 +18,11 @@ StageReport equilibrate(LabSession& s, const std::string& stage, const Equilibri
     return ratio < c.ratio && motion < c.motion &&
            (c.stress_tolerance <= 0.0 || stress_err < c.stress_tolerance);
   };
-  while (!done() && r.steps < c.max_steps) {
-    const std::int64_t n = std::min(c.check_every, c.max_steps - r.steps);
+  while (!done() && steps < c.max_steps) {
+    s.checkpoint_point(steps == 0);
+    const std::int64_t n = std::min(c.check_every, c.max_steps - steps);
     s.advance(stage, n);
-    r.steps += n;
+    steps += n;
     ratio = equilibrium_ratio(s.sim(), c.stress_scale);
     motion = motion_per_step(s.sim());
     stress_err = servo_error(s.sim());
@@ -38,6 +38,7 @@ StageReport equilibrate(LabSession& s, const std::string& stage, const Equilibri
                                 ratio, c.ratio, motion, c.motion, stress_err));
     }
   }
+  r.steps = steps;
   r.converged = done();
   r.ended = r.converged ? "criteria" : "step limit";
   r.criteria = fmt::format("unbalanced-force ratio < {:g} (force scale at least {:g} Pa x d^2), "
@@ -50,8 +51,7 @@ StageReport equilibrate(LabSession& s, const std::string& stage, const Equilibri
   r.detail = fmt::format("unbalanced-force ratio {:.3e}, motion per step {:.3e}, servo stress "
                          "error {:.3e}",
                          ratio, motion, stress_err);
-  r.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds = s.stage_seconds();
   if (!r.converged)
     s.warn(fmt::format("{}: no equilibrium after {} steps ({}); going on", stage, r.steps,
                        r.detail));

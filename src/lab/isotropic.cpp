@@ -1,6 +1,5 @@
 // The vertical stage, the alternation and isotropic compression (docs/lab.md, "Vertical stage,
 // alternation and isotropic compression").
-#include <chrono>
 #include <fmt/format.h>
 
 #include "io/stage_names.hpp"
@@ -11,16 +10,18 @@ namespace granlab::lab {
 using walls::WallId;
 
 void vertical_stage(LabSession& s, const PreparationInputs& in) {
-  const std::int64_t step0 = s.sim().step_count();
-  // The top wall servo-controlled to the vertical stress like a compacting wall (ucm.cpp): the
-  // gain from the measured response, the speed capped at the compaction rate, the particles
-  // following it affinely; an unjammed assembly is compacted to its jamming point this way.
   engine::Simulation& sim = s.sim();
-  const double height = sim.wall(WallId::z_hi).position - sim.wall(WallId::z_lo).position;
-  sim.set_wall_servo(WallId::z_hi, in.preparation.vertical_stress,
-                     walls::ServoSettings{in.engine.servo_relaxation,
-                                          in.preparation.compaction_strain_rate * height, true});
-  sim.set_affine_axis(2);
+  if (!s.enter_stage(io::stage_names::vertical)) {
+    // The top wall servo-controlled to the vertical stress like a compacting wall (ucm.cpp):
+    // the gain from the measured response, the speed capped at the compaction rate, the
+    // particles following it affinely; an unjammed assembly is compacted to its jamming point
+    // this way. (A resumed stage has these in its restored walls.)
+    const double height = sim.wall(WallId::z_hi).position - sim.wall(WallId::z_lo).position;
+    sim.set_wall_servo(WallId::z_hi, in.preparation.vertical_stress,
+                       walls::ServoSettings{in.engine.servo_relaxation,
+                                            in.preparation.compaction_strain_rate * height, true});
+    sim.set_affine_axis(2);
+  }
   EquilibriumCriteria eq;
   eq.ratio = in.preparation.equilibrium_ratio;
   eq.stress_scale = in.preparation.vertical_stress;
@@ -29,7 +30,7 @@ void vertical_stage(LabSession& s, const PreparationInputs& in) {
   eq.max_steps = in.preparation.equilibrium_max_steps;
   StageReport r = equilibrate(s, io::stage_names::vertical, eq);
   sim.set_affine_axis(-1);
-  r.steps = s.sim().step_count() - step0;
+  r.steps = s.sim().step_count() - s.cursor.step0;
   r.detail = fmt::format("sigma_zz = {:.1f} Pa (target {:.1f}); {}",
                          s.sim().wall_stress(WallId::z_hi), in.preparation.vertical_stress,
                          r.detail);
@@ -53,9 +54,9 @@ void assign_test_model(LabSession& s) {
 
 void isotropic_stage(LabSession& s) {
   const LabConfig& c = s.config();
-  const std::int64_t step0 = s.sim().step_count();
-  for (int w = 0; w < walls::kWallCount; ++w)
-    s.sim().set_wall_servo(static_cast<WallId>(w), c.isotropic.sigma3);
+  if (!s.enter_stage(io::stage_names::isotropic))  // (a resumed stage has its servos restored)
+    for (int w = 0; w < walls::kWallCount; ++w)
+      s.sim().set_wall_servo(static_cast<WallId>(w), c.isotropic.sigma3);
   EquilibriumCriteria eq;
   eq.ratio = c.isotropic.equilibrium_ratio;
   eq.stress_scale = c.isotropic.sigma3;
@@ -63,7 +64,7 @@ void isotropic_stage(LabSession& s) {
   eq.stress_tolerance = c.isotropic.stress_tolerance;
   eq.max_steps = c.isotropic.max_steps;
   StageReport r = equilibrate(s, io::stage_names::isotropic, eq);
-  r.steps = s.sim().step_count() - step0;
+  r.steps = s.sim().step_count() - s.cursor.step0;
   s.reports.push_back(r);
   s.emit_row(io::stage_names::isotropic);
 }

@@ -143,6 +143,13 @@ void read_output(io::TomlSection& t, OutputConfig& o) {
   o.figures = t.boolean("figures", o.figures, {"", "draw the run's PNG plots at the end"});
   o.progress_seconds = t.number("progress_seconds", o.progress_seconds, io::positive(),
                                 {"s", "progress line every this many seconds"});
+  o.checkpoint_minutes =
+      t.number("checkpoint_minutes", o.checkpoint_minutes, io::closed(0, 1e6),
+               {"min", "a checkpoint (checkpoint.state, for run --resume) every this much wall "
+                       "clock; also at every stage's start and on SIGINT/SIGTERM (0: only those)"});
+  o.checkpoint_steps =
+      t.integer("checkpoint_steps", o.checkpoint_steps, 0, 1L << 40,
+                {"-", "a checkpoint every this many steps as well (0: none by steps)"});
   t.finish();
 }
 

@@ -65,6 +65,8 @@ struct OutputConfig {
   bool snapshots = true;
   bool figures = true;
   double progress_seconds = 2.0;             // progress line every this many seconds
+  double checkpoint_minutes = 10.0;          // a checkpoint every this much wall clock (0: none)
+  long checkpoint_steps = 0;                 // a checkpoint every this many steps (0: none)
 };
 
 struct LabConfig {

@@ -1,9 +1,7 @@
 // Conventional triaxial (CTC) and plane-strain (PSC) compression (docs/lab.md, "Shearing").
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
-#include "core/interrupt.hpp"
 #include "io/stage_names.hpp"
 #include "measurements/void_ratio.hpp"
 #include "lab/stages.hpp"
@@ -16,32 +14,34 @@ void shear_stage(LabSession& s) {
   const LabConfig& c = s.config();
   const ShearConfig& S = c.shear;
   engine::Simulation& sim = s.sim();
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::int64_t step0 = sim.step_count();
+  StageCursor& cur = s.cursor;  // the loop state (stage_cursor.hpp): kept there for checkpoints
   const double dt = sim.config().dt;
+  const bool resumed = s.enter_stage(io::stage_names::shear);
 
-  // Reference: strains and energies are counted from here (docs/measurements.md, "The start of
-  // shearing").
-  s.reference.box = wall_box(sim);
-  s.reference.volume_m3 = s.reference.box.volume_m3();
-  s.reference.strain_rate = S.strain_rate;
-  s.reference.density = c.assembly.density;
-  sim.reset_ledger();
+  if (!resumed) {  // (a resumed shear has its reference, ledger and walls restored)
+    // Reference: strains and energies are counted from here (docs/measurements.md, "The start
+    // of shearing").
+    s.reference.box = wall_box(sim);
+    s.reference.volume_m3 = s.reference.box.volume_m3();
+    s.reference.strain_rate = S.strain_rate;
+    s.reference.density = c.assembly.density;
+    sim.reset_ledger();
 
-  // Axial loading: top and bottom walls approach at constant speed, ε̇ H0 / 2 each, so the
-  // engineering axial strain grows at ε̇ (strain after n steps = ε̇ n Δt).
-  const double H0 = s.reference.box.length_m(2);
-  const double v = 0.5 * S.strain_rate * H0;
-  sim.set_wall_velocity(WallId::z_lo, +v);
-  sim.set_wall_velocity(WallId::z_hi, -v);
-  sim.set_wall_servo(WallId::x_lo, c.isotropic.sigma3);
-  sim.set_wall_servo(WallId::x_hi, c.isotropic.sigma3);
-  if (S.test == "ctc") {
-    sim.set_wall_servo(WallId::y_lo, c.isotropic.sigma3);
-    sim.set_wall_servo(WallId::y_hi, c.isotropic.sigma3);
-  } else {  // PSC: ε2 = 0
-    sim.set_wall_fixed(WallId::y_lo);
-    sim.set_wall_fixed(WallId::y_hi);
+    // Axial loading: top and bottom walls approach at constant speed, ε̇ H0 / 2 each, so the
+    // engineering axial strain grows at ε̇ (strain after n steps = ε̇ n Δt).
+    const double H0 = s.reference.box.length_m(2);
+    const double v = 0.5 * S.strain_rate * H0;
+    sim.set_wall_velocity(WallId::z_lo, +v);
+    sim.set_wall_velocity(WallId::z_hi, -v);
+    sim.set_wall_servo(WallId::x_lo, c.isotropic.sigma3);
+    sim.set_wall_servo(WallId::x_hi, c.isotropic.sigma3);
+    if (S.test == "ctc") {
+      sim.set_wall_servo(WallId::y_lo, c.isotropic.sigma3);
+      sim.set_wall_servo(WallId::y_hi, c.isotropic.sigma3);
+    } else {  // PSC: ε2 = 0
+      sim.set_wall_fixed(WallId::y_lo);
+      sim.set_wall_fixed(WallId::y_hi);
+    }
   }
 
   // Rows and snapshots at fixed step counts (exact and reproducible).
@@ -55,7 +55,6 @@ void shear_stage(LabSession& s) {
   for (double e : c.output.snapshot_strains) snaps.push_back(steps_for(e));
   std::sort(snaps.begin(), snaps.end());
 
-  bool warned_inertia = false;
   auto at = [&](std::int64_t k) {
     const double strain = static_cast<double>(k) * strain_per_step;
     SampleState st = s.emit_row(io::stage_names::shear);
@@ -65,8 +64,8 @@ void shear_stage(LabSession& s) {
       s.on_progress(io::stage_names::shear, static_cast<double>(k) / static_cast<double>(total),
                     fmt::format("eps_1 {:.2f} %, q {:.1f} kPa, e {:.4f}", 100 * st.strain.eps_1,
                                 st.stress.q / 1e3, st.void_ratio));
-    if (std::isfinite(st.inertial_number) && st.inertial_number > 1e-3 && !warned_inertia) {
-      warned_inertia = true;
+    if (std::isfinite(st.inertial_number) && st.inertial_number > 1e-3 && !cur.warned_inertia) {
+      cur.warned_inertia = true;
       s.warn(fmt::format("shear: inertial number {:.2e} > 1e-3 at eps_1 = {:.2f} %: not "
                          "quasi-static; lower shear.strain_rate",
                          st.inertial_number, 100 * st.strain.eps_1) +
@@ -74,15 +73,14 @@ void shear_stage(LabSession& s) {
     }
   };
 
-  at(0);
-  std::int64_t k = 0;
+  if (!resumed) at(0);
+  std::int64_t& k = cur.shear_step;  // steps since the start of shearing
   while (k < total) {
+    s.checkpoint_point(k == 0);
     // next stop: the next row or snapshot step
     std::int64_t next = std::min(total, (k / row_every + 1) * row_every);
     for (std::int64_t q : snaps)
       if (q > k && q < next) next = q;
-    if (interrupt_signal() != 0)
-      throw interrupted_error(fmt::format("at step {} (shear, {} of {} steps)", sim.step_count(), k, total));
     sim.step(next - k);
     k = next;
     const bool row = (k % row_every == 0) || k == total ||
@@ -92,8 +90,8 @@ void shear_stage(LabSession& s) {
   for (int w = 0; w < walls::kWallCount; ++w) sim.set_wall_fixed(static_cast<WallId>(w));
   StageReport r;
   r.name = io::stage_names::shear;
-  r.steps = sim.step_count() - step0;
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.steps = sim.step_count() - cur.step0;
+  r.wall_seconds = s.stage_seconds();
   r.ended = "final strain";
   r.criteria = fmt::format("eps_1 = {:g}", S.final_strain);
   r.detail = fmt::format("{} to eps_1 = {:.3f} at {:.3e} 1/s", S.test, S.final_strain,

@@ -1,7 +1,10 @@
 #pragma once
 // The stages of a virtual-laboratory test (docs/lab.md, "Stages and their end criteria"), in order:
 //   prepare_ucm → vertical_stage → assign_test_model → isotropic_stage → shear_stage
-// Each ends on a stated criterion and appends its StageReport to the session.
+// Each ends on a stated criterion and appends its StageReport to the session. Each keeps its
+// loop state in the session's cursor (stage_cursor.hpp) and passes checkpoint points
+// (LabSession::checkpoint_point); when the cursor was restored from a checkpoint taken in a
+// stage, that stage continues from it (and the stages before it are skipped by the caller).
 
 #include <cstdint>
 #include <string>
@@ -17,7 +20,8 @@ namespace granlab::lab {
 // (motion_per_step) below `motion` (an assembly with few or no contacts has no forces to
 // unbalance, but is at rest only when nothing moves) and, when stress_tolerance > 0, every
 // servo-controlled wall within stress_tolerance of its target; checked every check_every
-// steps; at most max_steps.
+// steps; at most max_steps. The steps are counted in the cursor's equilibrium_steps (reset by
+// LabSession::enter_stage; a restored cursor continues its count).
 struct EquilibriumCriteria {
   double ratio = 1e-2;
   double stress_scale = 0.0;  // [Pa], > 0

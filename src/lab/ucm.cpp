@@ -1,5 +1,4 @@
 // Multi-layer under-compaction (docs/lab.md, "Under-compaction layers"; Jiang et al. 2003).
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -32,16 +31,18 @@ double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r
 bool compact_to(LabSession& s, const std::string& stage, double target, double rate,
                 double max_stress, double relaxation, std::int64_t window) {
   engine::Simulation& sim = s.sim();
+  StageCursor& c = s.cursor;  // the loop state (stage_cursor.hpp): kept there for checkpoints
   const double dt = sim.config().dt;
   const double bottom = sim.wall(WallId::z_lo).position;
-  const double start = sim.wall(WallId::z_hi).position;
   const std::int64_t chunk = 20;
-  double window_start_pos = start;
-  std::int64_t window_steps = 0;
-  double advance_per_step = NAN;  // the wall's recent advance [m/step], for the progress line
-  std::int64_t steps_done = 0;
+  if (c.compaction_steps == 0) {
+    c.window_start_m = sim.wall(WallId::z_hi).position;
+    c.window_steps = 0;
+    c.advance_per_step = NAN;
+  }
   sim.set_affine_axis(2);  // the whole assembly compressed with the wall (quasi-static)
   while (true) {
+    s.checkpoint_point(c.compaction_steps == 0);
     const double top = sim.wall(WallId::z_hi).position;
     const double v_cap = rate * (top - bottom);  // [m/s]
     if (top - target <= v_cap * dt) {  // the last step: land on the target
@@ -51,28 +52,30 @@ bool compact_to(LabSession& s, const std::string& stage, double target, double r
     }
     sim.set_wall_servo(WallId::z_hi, max_stress, walls::ServoSettings{relaxation, v_cap, true});
     s.advance(stage, chunk);
-    window_steps += chunk;
-    steps_done += chunk;
+    c.window_steps += chunk;
+    c.compaction_steps += chunk;
     // moving average over about ten chunks of the wall's advance per step
     const double advance = (top - sim.wall(WallId::z_hi).position) / static_cast<double>(chunk);
-    advance_per_step = std::isnan(advance_per_step) ? advance : 0.9 * advance_per_step + 0.1 * advance;
-    if (window_steps >= window) {
-      const double moved = window_start_pos - sim.wall(WallId::z_hi).position;
+    c.advance_per_step =
+        std::isnan(c.advance_per_step) ? advance : 0.9 * c.advance_per_step + 0.1 * advance;
+    if (c.window_steps >= window) {
+      const double moved = c.window_start_m - sim.wall(WallId::z_hi).position;
       // Jammed: pressing at nearly the cap, the wall advances at less than 1 % of its free
       // speed (the assembly holds the stress and only creeps).
-      const double free_path = v_cap * dt * static_cast<double>(window_steps);
+      const double free_path = v_cap * dt * static_cast<double>(c.window_steps);
       if (moved < 0.01 * free_path && sim.wall_stress(WallId::z_hi) > 0.9 * max_stress) {
         sim.set_wall_fixed(WallId::z_hi);
         sim.set_affine_axis(-1);
         return false;
       }
-      window_start_pos = sim.wall(WallId::z_hi).position;
-      window_steps = 0;
+      c.window_start_m = sim.wall(WallId::z_hi).position;
+      c.window_steps = 0;
     }
     if (s.on_progress)
       s.on_progress(stage,
-                    compaction_fraction(steps_done, sim.wall(WallId::z_hi).position - target,
-                                        advance_per_step),
+                    compaction_fraction(c.compaction_steps,
+                                        sim.wall(WallId::z_hi).position - target,
+                                        c.advance_per_step),
                     fmt::format("compacting: top wall at {:.4f} mm, target {:.4f} mm, "
                                 "{:.1f} kPa",
                                 sim.wall(WallId::z_hi).position * 1e3, target * 1e3,
@@ -129,44 +132,48 @@ void add_layer(LabSession& s, const PreparationInputs& in, std::size_t k,
 }
 
 // The whole assembly compressed to layer k's target void ratio, then brought to equilibrium;
-// the layer's report. `solids`: V_solids of the layers so far [m³].
-void compact_layer(LabSession& s, const PreparationInputs& in, std::size_t k, double solids,
-                   std::int64_t step0, std::chrono::steady_clock::time_point t0) {
+// the layer's report. `solids`: V_solids of the layers so far [m³]. The cursor's phase says
+// where the layer is: "compaction" (from its start, or from a checkpoint) or "equilibrium".
+void compact_layer(LabSession& s, const PreparationInputs& in, std::size_t k, double solids) {
   const PreparationConfig& P = in.preparation;
   const double Lx = in.assembly.box_x, Ly = in.assembly.box_y;
   const std::string stage = io::stage_names::layer(k + 1);
-  // Compress the whole assembly to the layer's target void ratio, then equilibrium.
-  const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
-  const double top = s.sim().wall(WallId::z_hi).position;
-  std::string compaction_ended = "target";
-  if (target_top < top) {
-    if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
-                    in.engine.servo_relaxation, 2000)) {
-      compaction_ended = "jammed";
-      s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
-                         "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
-                         "Pa, stopped moving); compaction stopped there",
-                         stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
-                         P.void_ratios[k], P.vertical_stress));
+  StageCursor& c = s.cursor;
+  if (c.phase == "compaction") {
+    // Compress the whole assembly to the layer's target void ratio, then equilibrium.
+    const double target_top = (1.0 + P.void_ratios[k]) * solids / (Lx * Ly);
+    const double top = s.sim().wall(WallId::z_hi).position;
+    c.compaction_ended = "target";
+    if (c.compaction_steps > 0 || target_top < top) {
+      if (!compact_to(s, stage, target_top, P.compaction_strain_rate, P.vertical_stress,
+                      in.engine.servo_relaxation, 2000)) {
+        c.compaction_ended = "jammed";
+        s.warn(fmt::format("{}: the assembly jammed at e = {:.4f}, looser than the target {:.4f} "
+                           "(the top wall, pressing at up to preparation.vertical_stress = {:g} "
+                           "Pa, stopped moving); compaction stopped there",
+                           stage, s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
+                           P.void_ratios[k], P.vertical_stress));
+      }
+    } else {
+      c.compaction_ended = "generated below the target";
+      s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
+                         "compacted",
+                         stage, top * Lx * Ly / solids - 1.0, P.void_ratios[k]));
     }
-  } else {
-    compaction_ended = "generated below the target";
-    s.warn(fmt::format("{}: generated at e = {:.3f}, already below the target {:.3f}; not "
-                       "compacted",
-                       stage, top * Lx * Ly / solids - 1.0, P.void_ratios[k]));
+    c.compaction_steps = s.sim().step_count() - c.step0;
+    c.phase = "equilibrium";
+    c.equilibrium_steps = 0;
   }
-  const std::int64_t compaction_steps = s.sim().step_count() - step0;
   EquilibriumCriteria eq;
   eq.ratio = P.equilibrium_ratio;
   eq.stress_scale = P.vertical_stress;
   eq.motion = P.equilibrium_motion;
   eq.max_steps = P.equilibrium_max_steps;
   StageReport r = equilibrate(s, stage, eq);
-  r.steps = s.sim().step_count() - step0;
-  r.compaction_steps = compaction_steps;
-  r.compaction_ended = compaction_ended;
-  r.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.steps = s.sim().step_count() - c.step0;
+  r.compaction_steps = c.compaction_steps;
+  r.compaction_ended = c.compaction_ended;
+  r.wall_seconds = s.stage_seconds();
   r.detail = fmt::format("e = {:.4f} (target {:.4f}); {}",
                          s.sim().wall(WallId::z_hi).position * Lx * Ly / solids - 1.0,
                          P.void_ratios[k], r.detail);
@@ -191,11 +198,11 @@ void prepare_ucm(LabSession& s, const PreparationInputs& in) {
                             "lateral walls ({:g} x {:g} m)",
                             2 * r_max, Lx, Ly));
 
+  // A run resumed within layer m (1-based) has layers 1 … m − 1 and layer m's spheres already.
+  const std::size_t resumed_layer = s.cursor.resume ? static_cast<std::size_t>(s.cursor.layer) : 0;
   double solids = 0.0;  // V_solids of the layers so far [m³]
   std::size_t first = 0;
   for (std::size_t k = 0; k < layers; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::int64_t step0 = s.has_simulation() ? s.sim().step_count() : 0;
     // Layer k: N/layers spheres; the first layers take the remainder.
     const std::size_t count = N / layers + (k < N % layers ? 1 : 0);
     const std::vector<double> layer_r(radii.begin() + static_cast<std::ptrdiff_t>(first),
@@ -204,9 +211,14 @@ void prepare_ucm(LabSession& s, const PreparationInputs& in) {
     double layer_solids = 0.0;
     for (double r : layer_r) layer_solids += sphere_volume(r);
 
-    add_layer(s, in, k, layer_r, layer_solids, r_max);
     solids += layer_solids;
-    compact_layer(s, in, k, solids, step0, t0);
+    if (k + 1 < resumed_layer) continue;
+    if (!s.enter_stage(io::stage_names::layer(k + 1))) {  // a new layer: its spheres first
+      s.cursor.layer = static_cast<int>(k + 1);
+      s.cursor.phase = "compaction";
+      add_layer(s, in, k, layer_r, layer_solids, r_max);
+    }
+    compact_layer(s, in, k, solids);
   }
 }
 

@@ -16,6 +16,7 @@ class DisplacementTracker {
   // max_i |min_image(x_i − x_ref,i)| [m]; exact (a max), hence thread-count independent.
   double max_displacement(std::span<const Vec3> x, const Box& box) const;
   std::size_t size() const { return ref_.size(); }
+  const std::vector<Vec3>& reference() const { return ref_; }  // the positions at the last build
 
  private:
   std::vector<Vec3> ref_;
