@@ -14,6 +14,7 @@
 #include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
 #include "core/atomic_file.hpp"
+#include "runs/run_record.hpp"
 #include "runs/saved_state.hpp"
 #include "runs/worker_pool.hpp"
 
@@ -386,19 +387,31 @@ void Campaign::stop_workers() {
                                       spec_.name, stopped.size()));
 }
 
+// A task whose folder holds a checkpoint of the same config (a worker stopped or killed
+// mid-run) continues from it (run --resume); any other unfinished folder is cleared and the
+// task starts afresh. A checkpoint is never deleted here.
 void Campaign::launch(Task& t) {
-  fs::remove_all(t.dir);  // a half-finished folder is cleared
-  fs::create_directories(t.dir);
-  write_file_atomic((t.dir / "config.toml").string(), t.config_text);
-  if (t.is_prep) write_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
-  t.pid = spawn_worker(opt_.binary, t.args, (t.dir / "run.log").string());
+  const bool resume = has_run_checkpoint(t.dir.string()) &&
+                      fs::exists(t.dir / "config.resolved.toml") &&
+                      read_text(t.dir / "config.toml") == t.config_text &&
+                      (!t.is_prep || read_text(t.dir / "preparation.txt") == t.prep_text);
+  std::vector<std::string> args = t.args;
+  if (resume) {
+    args = {"run", "--resume", t.dir.string(), "--quiet", "--no-figures", "--threads", threads_};
+  } else {
+    fs::remove_all(t.dir);  // a half-finished folder is cleared
+    fs::create_directories(t.dir);
+    write_file_atomic((t.dir / "config.toml").string(), t.config_text);
+    if (t.is_prep) write_file_atomic((t.dir / "preparation.txt").string(), t.prep_text);
+  }
+  t.pid = spawn_worker(opt_.binary, args, (t.dir / "run.log").string(), resume);
   t.started = Clock::now();
   t.state = Task::running;
   ++running_;
   std::string command;
-  for (const auto& a : t.args) command += a + " ";
-  note(fmt::format("start {} {}: {} {}", t.is_prep ? "preparation" : "run", t.label, opt_.binary,
-                   command));
+  for (const auto& a : args) command += a + " ";
+  note(fmt::format("{} {} {}: {} {}", resume ? "resume" : "start",
+                   t.is_prep ? "preparation" : "run", t.label, opt_.binary, command));
 }
 
 void Campaign::fail_run(Task& t, const std::string& why) {

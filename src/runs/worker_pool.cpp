@@ -27,7 +27,7 @@ constexpr char kParentVariable[] = "GRANLAB_CAMPAIGN_PID";
 }  // namespace
 
 pid_t spawn_worker(const std::string& binary, const std::vector<std::string>& args,
-                   const std::string& log) {
+                   const std::string& log, bool append) {
   std::vector<std::string> argv{binary};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargv;
@@ -35,7 +35,8 @@ pid_t spawn_worker(const std::string& binary, const std::vector<std::string>& ar
   cargv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(),
+                                   O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   // This process's environment, and its pid for die_with_campaign_parent.

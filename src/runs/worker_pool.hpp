@@ -19,9 +19,10 @@ struct WorkerExit {
 };
 
 // Start `binary args...` with the environment of this process, stdout and stderr to `log`
-// (created or truncated). Throws granlab::Error naming the binary if it cannot start.
+// (created, and truncated unless `append`). Throws granlab::Error naming the binary if it
+// cannot start.
 pid_t spawn_worker(const std::string& binary, const std::vector<std::string>& args,
-                   const std::string& log);
+                   const std::string& log, bool append = false);
 
 // Whether the worker `pid` has ended (nothing while it runs); does not block.
 std::optional<WorkerExit> poll_worker(pid_t pid);

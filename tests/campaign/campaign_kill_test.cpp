@@ -1,7 +1,8 @@
 // A campaign killed while its workers run — the parent alone by SIGKILL (its workers must die
-// with it: PR_SET_PDEATHSIG), or the parent by SIGTERM (it stops and reaps them) — leaves no
-// worker behind, and the same command then finishes it with the results of a campaign that
-// was never stopped: every run's history.csv byte for byte.
+// with it: PR_SET_PDEATHSIG), the parent by SIGTERM (it stops and reaps them), or the whole
+// process group by SIGKILL — leaves no worker behind, and the same command then finishes it,
+// continuing each interrupted run from its checkpoint, with the results of a campaign that was
+// never stopped: every run's outputs byte for byte (summary.json less its wall clock).
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,8 +13,10 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "support/run_granlab.hpp"
+#include "support/run_outputs.hpp"
 #include "support/tiny_lab.hpp"
 
 namespace fs = std::filesystem;
@@ -56,8 +59,9 @@ void expect_resume_equals_uninterrupted(const char* signal, const std::string& t
 
   const fs::path d = granlab::testing::scratch_dir("campaign_kill_" + tag);
   write_campaign(d);
-  // The campaign in the background; the parent alone is signalled once both runs are going.
-  const std::string start = campaign(d) + " & echo $! > " + (d / "pid").string();
+  // The campaign in the background, in a session (and process group) of its own; the parent
+  // alone, or its whole group, is signalled once both runs are going.
+  const std::string start = "setsid " + campaign(d) + " & echo $! > " + (d / "pid").string();
   ASSERT_EQ(std::system(("(" + start + ") > /dev/null 2>&1").c_str()), 0);
   const auto t0 = std::chrono::steady_clock::now();
   while (read_file(d / "out" / "campaign.log").find("start run") == std::string::npos &&
@@ -67,7 +71,11 @@ void expect_resume_equals_uninterrupted(const char* signal, const std::string& t
   ASSERT_EQ(read_file(d / "out" / "campaign.log").find("finished run"), std::string::npos)
       << "the runs ended before the signal: make the shear longer";
   const pid_t parent = std::stoi(read_file(d / "pid"));
-  ASSERT_EQ(::kill(parent, std::string(signal) == "KILL" ? SIGKILL : SIGTERM), 0);
+  const std::string how(signal);
+  if (how == "GROUP")
+    ASSERT_EQ(::kill(-parent, SIGKILL), 0);
+  else
+    ASSERT_EQ(::kill(parent, how == "KILL" ? SIGKILL : SIGTERM), 0);
   // No worker of this campaign survives its parent for long.
   const std::string folder = (d / "out").string();
   bool gone = false;
@@ -86,9 +94,13 @@ void expect_resume_equals_uninterrupted(const char* signal, const std::string& t
     const fs::path a = ref / "out" / "runs" / run, b = d / "out" / "runs" / run;
     ASSERT_TRUE(fs::exists(a / "summary.json")) << run;
     ASSERT_TRUE(fs::exists(b / "summary.json")) << run;
-    EXPECT_EQ(read_file(a / "history.csv"), read_file(b / "history.csv")) << run;
-    EXPECT_EQ(read_file(a / "fabric.csv"), read_file(b / "fabric.csv")) << run;
+    EXPECT_EQ(granlab::testing::differing_outputs(a, b, (ref / "out").string(), (d / "out").string()),
+              std::vector<std::string>{})
+        << run;
   }
+  const std::string log = read_file(d / "out" / "campaign.log");
+  EXPECT_NE(log.find("resume run"), std::string::npos)
+      << "the interrupted runs continue from their checkpoints:\n" << log;
 }
 
 }  // namespace
@@ -100,6 +112,10 @@ TEST(CampaignKill, ParentKilledAloneLeavesNoWorkerAndResumesToTheSameResults) {
 
 TEST(CampaignKill, ParentTerminatedReapsItsWorkersAndResumesToTheSameResults) {
   expect_resume_equals_uninterrupted("TERM", "term");
+}
+
+TEST(CampaignKill, WholeGroupKilledResumesFromTheCheckpointsToTheSameResults) {
+  expect_resume_equals_uninterrupted("GROUP", "group");
 }
 
 }  // namespace

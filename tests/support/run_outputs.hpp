@@ -24,9 +24,17 @@ inline std::string file_bytes(const std::filesystem::path& p) {
   return s.str();
 }
 
+// `text` with every `from` replaced by `to`.
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  if (from.empty()) return text;
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
 // summary.json without its wall-clock lines ("wall_clock_s" of the run and of each stage).
-inline std::string summary_less_wall_clock(const std::filesystem::path& p) {
-  std::istringstream in(file_bytes(p));
+inline std::string summary_less_wall_clock(const std::string& text) {
+  std::istringstream in(text);
   std::string out, line;
   while (std::getline(in, line))
     if (line.find("\"wall_clock_s\"") == std::string::npos) out += line + "\n";
@@ -34,9 +42,13 @@ inline std::string summary_less_wall_clock(const std::filesystem::path& p) {
 }
 
 // The names of the files that differ between two run folders (every result file, the states
-// and the snapshots; summary.json less wall clock); empty when they are the same.
+// and the snapshots; summary.json less wall clock); empty when they are the same. With
+// `a_path`, `b_path`: that path in a's files is read as b's (runs whose inputs lie in other
+// folders, e.g. two campaigns).
 inline std::vector<std::string> differing_outputs(const std::filesystem::path& a,
-                                                  const std::filesystem::path& b) {
+                                                  const std::filesystem::path& b,
+                                                  const std::string& a_path = {},
+                                                  const std::string& b_path = {}) {
   namespace fs = std::filesystem;
   std::vector<std::string> names = {"history.csv",   "fabric.csv",      "psd.csv",
                                     "warnings.txt",  "snapshots.pvd",   "prepared.state",
@@ -47,9 +59,11 @@ inline std::vector<std::string> differing_outputs(const std::filesystem::path& a
   std::sort(names.begin() + 8, names.end());
   std::vector<std::string> out;
   for (const auto& n : names)
-    if (fs::exists(a / n) != fs::exists(b / n) || file_bytes(a / n) != file_bytes(b / n))
+    if (fs::exists(a / n) != fs::exists(b / n) ||
+        replaced(file_bytes(a / n), a_path, b_path) != file_bytes(b / n))
       out.push_back(n);
-  if (summary_less_wall_clock(a / "summary.json") != summary_less_wall_clock(b / "summary.json") ||
+  if (summary_less_wall_clock(replaced(file_bytes(a / "summary.json"), a_path, b_path)) !=
+          summary_less_wall_clock(file_bytes(b / "summary.json")) ||
       !fs::exists(a / "summary.json"))
     out.push_back("summary.json");
   return out;
