@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 #include "lab/uniform_random.hpp"
 
 namespace granlab::lab {
@@ -156,6 +157,10 @@ std::vector<Vec3> place_spheres(std::span<const double> radii_m, const Region& r
   std::vector<Vec3> result(radii_m.size());
   double placed_volume_m3 = 0.0;
   for (std::size_t n = 0; n < order.size(); ++n) {
+    // SIGINT/SIGTERM during a long placement: stop (the run's last checkpoint stays the newest)
+    if (n % 4096 == 0 && interrupt_signal() != 0)
+      throw interrupted_error("while placing sphere " + std::to_string(n) + " of " +
+                              std::to_string(order.size()) + " of a layer");
     const std::size_t k = order[n];
     const double r = radii_m[k];
     bool placed = false;
