@@ -1,30 +1,25 @@
 #include "runs/lab_run.hpp"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <map>
-#include <memory>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "io/history_csv.hpp"
 #include "io/input_file.hpp"
 #include "io/run_summary.hpp"
 #include "io/stage_names.hpp"
-#include "core/atomic_file.hpp"
 #include "io/vtu_writer.hpp"
 #include "lab/preparation.hpp"
-#include "lab/psd.hpp"
 #include "lab/stages.hpp"
-#include "measurements/fabric.hpp"
 #include "measurements/measurement_sphere.hpp"
-#include "measurements/strength.hpp"
 #include "measurements/void_ratio.hpp"
 #include "runs/history_columns.hpp"
+#include "runs/lab_summary.hpp"
 #include "runs/progress.hpp"
+#include "runs/run_outputs.hpp"
 #include "runs/run_record.hpp"
 #include "runs/saved_state.hpp"
 
@@ -34,200 +29,8 @@ using namespace granlab::lab;  // the lab's configs, sessions and stages
 
 namespace fs = std::filesystem;
 namespace stage_names = io::stage_names;
-using io::ColumnKind;
 
 namespace {
-
-std::vector<io::Column> fabric_columns() {
-  std::vector<io::Column> c{{"step", ColumnKind::integer}, "eps_1", {"plane", ColumnKind::text},
-                            {"set", ColumnKind::text}, {"contacts", ColumnKind::integer}};
-  for (std::size_t b = 0; b < measurements::kFabricBins; ++b)
-    c.emplace_back(fmt::format("bin{:02}", b));
-  return c;
-}
-
-// The contact-normal roses (docs/measurements.md, "Fabric") of the current state, 8 rows: x–z
-// and x–y planes × all, sliding, rolling, twisting; contacts within 2 d_max of a wall left out.
-void write_fabric_rows(io::HistoryWriter& out, const engine::Simulation& sim, double eps_1) {
-  const auto& r = sim.particles().radius;
-  const double d_max = 2.0 * *std::max_element(r.begin(), r.end());
-  measurements::FabricOptions opt;
-  opt.wall_exclusion_m = 2.0 * d_max;
-  const auto fab = measurements::contact_fabric(contact_views(sim), wall_box(sim), opt);
-  auto put = [&](const char* plane, const measurements::Rose& rose) {
-    const std::pair<const char*, const std::array<double, measurements::kFabricBins>*> sets[] = {
-        {"all", &rose.all}, {"sliding", &rose.sliding}, {"rolling", &rose.rolling},
-        {"twisting", &rose.twisting}};
-    for (const auto& [name, bins] : sets) {
-      std::vector<io::Cell> row{sim.step_count(), eps_1, plane, name,
-                                static_cast<long>(rose.contacts)};
-      for (double v : *bins) row.emplace_back(v);
-      out.row(row);
-    }
-  };
-  put("xz", fab.xz);
-  put("xy", fab.xy);
-}
-
-// psd.csv: the generated assembly's % finer by weight (Fig. 9) beside the prescribed curve.
-void write_psd(const fs::path& file, const engine::Simulation& sim, const Psd& psd) {
-  std::vector<double> d;
-  for (double r : sim.particles().radius) d.push_back(2.0 * r);
-  const double lo = *std::min_element(d.begin(), d.end());
-  const double hi = *std::max_element(d.begin(), d.end());
-  std::vector<double> sieves;
-  for (int k = 0; k <= 50; ++k) sieves.push_back(lo + (hi - lo) * k / 50.0);
-  const auto curve = percent_finer_curve(d, sieves);
-  const auto g = gradation(d);
-  std::string text = fmt::format("# D10 = {:.6g} m, D50 = {:.6g} m, D60 = {:.6g} m, Cu = {:.4f}\n",
-                                 g.d10_m, g.d50_m, g.d60_m, g.cu);
-  text += "diameter_m,percent_finer,percent_finer_prescribed\n";
-  for (const auto& row : curve)
-    text += fmt::format("{:.10g},{:.10g},{:.10g}\n", row.diameter_m, row.percent_finer,
-                        psd_percent_finer(psd, row.diameter_m));
-  write_file_atomic(file.string(), text);
-}
-
-void write_snapshot(const fs::path& dir, int index, double strain, const engine::Simulation& sim,
-                    const std::map<engine::ParticleId, Vec3>& start, io::PvdCollection& pvd) {
-  const auto& P = sim.particles();
-  const std::size_t n = P.size();
-  std::vector<Vec3> disp(n);
-  std::vector<int> contacts(n, 0), sliding(n, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    auto it = start.find(P.id[k]);
-    disp[k] = it == start.end() ? Vec3{} : P.x[k] - it->second;
-  }
-  sim.for_each_contact([&](const engine::ContactView& c) {
-    ++contacts[c.index_i];
-    if (c.sliding) ++sliding[c.index_i];
-    if (!c.is_wall) {
-      ++contacts[c.index_j];
-      if (c.sliding) ++sliding[c.index_j];
-    }
-  });
-  io::ParticleSnapshot s;
-  s.position_m = P.x;
-  s.velocity_m_s = P.v;
-  s.displacement_m = disp;
-  s.radius_m = P.radius;
-  s.layer = P.layer;
-  s.contacts = contacts;
-  s.sliding_contacts = sliding;
-  s.id = P.id;
-  const std::string name = fmt::format("particles_{:03}.vtu", index);
-  io::write_vtu((dir / name).string(), s);
-  // The same as plain CSV, for the figure scripts (Figs. 10 and 13).
-  std::string csv = "id,x,y,z,radius,layer,ux,uy,uz,contacts,sliding_contacts\n";
-  for (std::size_t k = 0; k < n; ++k)
-    csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:.6g},{:.6g},{},{}\n", P.id[k],
-                       P.x[k].x, P.x[k].y, P.x[k].z, P.radius[k], P.layer[k], disp[k].x,
-                       disp[k].y, disp[k].z, contacts[k], sliding[k]);
-  write_file_atomic((dir / fmt::format("particles_{:03}.csv", index)).string(), csv);
-  pvd.add(strain, "snapshots/" + name);
-  const std::string box_name = fmt::format("box_{:03}.vtu", index);
-  const auto b = wall_box(sim);
-  io::write_box_vtu((dir / box_name).string(), b.lo, b.hi);
-  pvd.add(strain, "snapshots/" + box_name, 1);
-}
-
-// The identification of a run (the start of summary.json), for campaigns and figures.
-io::RunSummary describe(const LabConfig& cfg) {
-  io::RunSummary s;
-  s.title = cfg.title;
-  s.test = cfg.shear.test;
-  s.sample = cfg.preparation.sample;
-  s.e_ini_target = cfg.preparation.void_ratios.back();
-  s.beta = cfg.model.beta;
-  s.zeta_c = cfg.model.zeta_c;
-  s.mu = cfg.model.mu;
-  s.rolling = cfg.model.rolling;
-  s.twisting = cfg.model.twisting;
-  s.equal_stiffness = cfg.model.equal_stiffness;
-  s.sigma3 = cfg.isotropic.sigma3;
-  s.strain_rate = cfg.shear.strain_rate;
-  s.seed = cfg.seed;
-  return s;
-}
-
-io::StageSummary stage_summary(const StageReport& r) {
-  io::StageSummary o;
-  o.name = r.name;
-  o.steps = r.steps;
-  o.wall_clock_s = r.wall_seconds;
-  o.converged = r.converged;
-  if (!r.ended.empty()) o.ended = r.ended;
-  if (!r.criteria.empty()) o.criteria = r.criteria;
-  if (!r.compaction_ended.empty()) {
-    o.compaction_steps = r.compaction_steps;
-    o.compaction_ended = r.compaction_ended;
-  }
-  o.detail = r.detail;
-  return o;
-}
-
-std::vector<io::StageSummary> stage_summaries(const std::vector<StageReport>& reports) {
-  std::vector<io::StageSummary> out;
-  for (const auto& r : reports) out.push_back(stage_summary(r));
-  return out;
-}
-
-io::UniformitySummary uniformity_summary(const measurements::UniformityCheck& u) {
-  io::UniformitySummary o;
-  o.radius_m = u.radius_m;
-  o.particles_per_sphere = u.particles_per_sphere;
-  o.void_ratios = u.void_ratios;
-  o.mean_void_ratio = u.mean_void_ratio;
-  o.max_relative_deviation = u.max_relative_deviation;
-  o.pass = u.pass;
-  return o;
-}
-
-// The results of shearing (docs/outputs.md, "summary.json"), from the shear rows and the state
-// measured just before shearing.
-void add_shear_results(io::RunSummary& sum, const ShearSeries& shear,
-                       const SampleState& before_shear, double e_target) {
-  sum.e_before_shear = before_shear.void_ratio;
-  sum.e_before_shear_deviation = before_shear.void_ratio - e_target;
-  sum.p_before_shear = before_shear.stress.p;
-  const auto st = measurements::strength(shear.eps_1, shear.phi);
-  sum.peak_phi_deg = st.peak_phi_deg;
-  sum.strain_at_peak = st.strain_at_peak;
-  sum.residual_phi_deg = st.residual_phi_deg;
-  double q_max = 0.0;
-  for (double v : shear.q) q_max = std::max(q_max, v);
-  sum.q_peak = q_max;
-  sum.q_cs = measurements::final_window_mean(shear.eps_1, shear.q);
-  sum.p_cs = measurements::final_window_mean(shear.eps_1, shear.p);
-  sum.e_cs = measurements::final_window_mean(shear.eps_1, shear.e);
-  sum.CN_cs = measurements::final_window_mean(shear.eps_1, shear.cn);
-  const SampleState& L = shear.last;
-  const double W = L.W;
-  auto share = [&](double x) { return W != 0.0 ? x / W : std::nan(""); };
-  sum.share_D_s = share(L.D_s);
-  sum.share_D_r = share(L.D_r);
-  sum.share_D_t = share(L.D_t);
-  sum.share_D_damp = share(L.D_damp);
-  sum.share_D_visc = share(L.D_visc);
-  sum.share_elastic = share(L.E_n + L.E_s + L.E_r + L.E_t - (before_shear.E_n +
-                            before_shear.E_s + before_shear.E_r + before_shear.E_t));
-  auto max_of = [](const std::vector<double>& v) {
-    double m = 0.0;
-    for (double x : v)
-      if (std::isfinite(x)) m = std::max(m, x);
-    return m;
-  };
-  double i_min = INFINITY, i_max = 0.0;
-  for (double x : shear.inertial)
-    if (std::isfinite(x)) {
-      i_min = std::min(i_min, x);
-      i_max = std::max(i_max, x);
-    }
-  sum.max_balance_error = max_of(shear.balance);
-  sum.max_servo_error = max_of(shear.servo);
-  sum.inertial_number_min = i_min;
-  sum.inertial_number_max = i_max;
-}
 
 // --force: the outputs of the run the folder held are removed before this one writes any, so a
 // rerun that is stopped early never leaves the old summary, snapshots or warnings beside its own
