@@ -207,6 +207,9 @@ class Simulation {
   neighbour::DisplacementTracker tracker_;
   std::array<double, walls::kWallCount> wall_pos_at_build_{};
   Box box_at_build_{};  // the box the lists were built in
+  // The largest particle displacement since the last build [m], measured by the integration
+  // pass of this step; < 0: not measured (update_neighbours measures it).
+  double moved_since_build_ = -1.0;
   double skin_ = 0.0;
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;

@@ -29,8 +29,9 @@ void Simulation::step_once() {
   clock.lap(&PhaseTimes::book_keeping);
 }
 
-// v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), and the blow-up test, in
-// one parallel pass (integration::kick_one and drift_one).
+// v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), the blow-up test and the
+// largest displacement since the last neighbour build (for update_neighbours), in one parallel
+// pass (integration::kick_one and drift_one).
 void Simulation::integrate_first_half() {
   const std::size_t n = P_.size();
   const double h = 0.5 * cfg_.dt, dt = cfg_.dt;
@@ -44,16 +45,24 @@ void Simulation::integrate_first_half() {
   const Vec3* Md = P_.damping_torque.data();
   const double* im = P_.inv_mass.data();
   const double* iI = P_.inv_inertia.data();
+  const std::vector<Vec3>& reference = tracker_.reference();  // positions at the last build
+  const Vec3* x_build = reference.data();
+  const bool track = reference.size() == n;
   int any = 0;
+  double moved2 = 0.0;  // max |x − x_build|² [m²]: a max, so the same at any thread count
   const bool damped = !damping_zero_;  // else F_d = M_d = 0 exactly: not read (same bits)
-#pragma omp parallel for schedule(static) reduction(| : any) if (n >= parallel_min_items())
+#pragma omp parallel for schedule(static) reduction(| : any) reduction(max : moved2) \
+    if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
     integration::kick_one(v[i], w[i], damped ? F[i] + Fd[i] : F[i], damped ? M[i] + Md[i] : M[i],
                           im[i], iI[i], h);
     integration::drift_one(x[i], v[i], dt, box);
     any |= particle_blown_up(i) ? 1 : 0;
+    if (track) moved2 = std::max(moved2, norm2(box.minimum_image(x[i] - x_build[i])));
   }
   if (any) check_blow_up_particles();  // finds the worst particle and throws
+  // (move_walls' affine following moves the particles again: then update_neighbours measures)
+  moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
 }
 
 // The contact force and moment on particle p, in the fixed order that makes results
@@ -186,12 +195,14 @@ void Simulation::move_walls() {
       const std::size_t n = P_.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
       for (std::size_t i = 0; i < n; ++i) x[i][aff] = lo1 + (x[i][aff] - lo0) * scale;
+      moved_since_build_ = -1.0;  // measured again by update_neighbours
     }
   }
 }
 
 void Simulation::update_neighbours() {
-  const double d_p = tracker_.max_displacement(P_.x, box_);
+  const double d_p =
+      moved_since_build_ >= 0.0 ? moved_since_build_ : tracker_.max_displacement(P_.x, box_);
   double d_w = 0.0;
   for (int w = 0; w < walls::kWallCount; ++w)
     d_w = std::max(d_w, std::abs(walls_[w].position - wall_pos_at_build_[w]));
