@@ -200,6 +200,12 @@ void Campaign::plan(const std::vector<bool>& selected) {
   for (std::size_t k = 0; k < spec_.runs.size(); ++k) {
     const CampaignRun& r = spec_.runs[k];
     const fs::path dir = out_ / "runs" / r.name;
+    if (!fs::exists(dir / "summary.json") && has_run_checkpoint(dir.string()) && selected[k] &&
+        !opt_.force && read_text(dir / "config.toml") != r.config_text)
+      throw Error(fmt::format("campaign {}: run {} stopped with a checkpoint of a different config "
+                              "({}); pass --force to start it again with the new one, or remove "
+                              "that folder",
+                              spec_.file, r.name, (dir / "config.toml").string()));
     if (fs::exists(dir / "summary.json")) {  // finished
       if (read_text(dir / "config.toml") == r.config_text) {
         status_[k] = "done";
@@ -388,8 +394,9 @@ void Campaign::stop_workers() {
 }
 
 // A task whose folder holds a checkpoint of the same config (a worker stopped or killed
-// mid-run) continues from it (run --resume); any other unfinished folder is cleared and the
-// task starts afresh. A checkpoint is never deleted here.
+// mid-run) continues from it (run --resume; a damaged one fails the run with the reason, the
+// folder kept); any other unfinished folder is cleared and the task starts afresh (plan()
+// refuses a checkpoint of another config unless --force).
 void Campaign::launch(Task& t) {
   const bool resume = has_run_checkpoint(t.dir.string()) &&
                       fs::exists(t.dir / "config.resolved.toml") &&

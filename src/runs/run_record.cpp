@@ -233,7 +233,9 @@ RunCheckpoint read_run_checkpoint(const std::string& dir) {
     throw Error(fmt::format("--resume {}: no checkpoint ({} or {}) in it: the run stopped before "
                             "its first; start it again (granlab run CONFIG --out {} --force)",
                             dir, kCheckpointFile, kPreviousCheckpointFile, dir));
-  throw Error(fmt::format("--resume {}: no valid checkpoint: {}", dir, fmt::join(refused, "; ")));
+  throw Error(fmt::format("--resume {}: no valid checkpoint: {}; the files are kept (remove the "
+                          "folder, or run it again with --force, to start from the beginning)",
+                          dir, fmt::join(refused, "; ")));
 }
 
 }  // namespace granlab::runs
