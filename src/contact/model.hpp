@@ -4,6 +4,8 @@
 // These are the user's inputs, shared by every contact of a material pair; per-contact
 // quantities live in ContactParams (params.hpp) and the history in ContactState (state.hpp).
 
+#include <cstdint>
+
 namespace granlab::contact {
 
 // The seven free parameters of the model and the variant switches (docs/contact-model.md,
@@ -19,7 +21,9 @@ struct ModelParams {
   bool rolling = true;   // rolling resistance on
   bool twisting = true;  // twisting resistance on (independent of `rolling`)
   bool equal_stiffness = false;  // K_r = K_t = ¼ K_n R² (the paper's Fig. 19 variant)
+  std::uint8_t unused[5]{};      // padding made explicit (saved raw in checkpoints: no stray bytes)
 };
+static_assert(sizeof(ModelParams) == 7 * 8 + 3 + 5, "ModelParams has hidden padding");
 
 // How spheres touch the planar walls (docs/contact-model.md, "Walls"). The paper's walls are
 // frictionless: by default a wall contact is a normal spring only, with K_n from the same
@@ -29,7 +33,9 @@ struct WallModel {
   double mu = 0.0;         // wall friction coefficient [-]; 0 = frictionless (no tangential spring)
   bool rolling = false;    // rolling resistance at walls (disc radius R = β · 2 r_i)
   bool twisting = false;   // twisting resistance at walls
+  std::uint8_t unused[6]{};  // padding made explicit
 };
+static_assert(sizeof(WallModel) == 2 * 8 + 2 + 6, "WallModel has hidden padding");
 
 // Viscous damping coefficient c_n from a restitution coefficient η (Eq. 2b), for a contact of
 // normal stiffness K_n [N/m] between bodies of reduced mass m* = m_i m_j/(m_i + m_j) [kg]

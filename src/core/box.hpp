@@ -3,6 +3,7 @@
 // image, positions wrapped into [lo, hi)) or bounded by walls (lo/hi then follow the walls).
 
 #include <array>
+#include <cstdint>
 #include <limits>
 
 #include "core/lanes.hpp"
@@ -14,6 +15,7 @@ struct Box {
   Vec3 lo;                                      // lower corner [m]
   Vec3 hi;                                      // upper corner [m]
   std::array<bool, 3> periodic{false, false, false};  // per axis x, y, z
+  std::uint8_t unused[5]{};  // padding made explicit (saved raw in checkpoints: no stray bytes)
 
   double length(int axis) const { return hi[axis] - lo[axis]; }  // [m]
   double volume() const { return length(0) * length(1) * length(2); }  // [m^3]
@@ -66,5 +68,7 @@ struct MinimumImage {
     return {one(d.x, L.x, half.x), one(d.y, L.y, half.y), one(d.z, L.z, half.z)};
   }
 };
+
+static_assert(sizeof(Box) == 2 * sizeof(Vec3) + 3 + 5, "Box has hidden padding");
 
 }  // namespace granlab

@@ -20,11 +20,13 @@ enum class TimeStepPolicy { refuse, warn };
 // a ← a f_alpha; if P ≤ 0 every velocity is set to zero and a ← alpha_start. The kinetic energy
 // this removes is booked as damping (D_d). Used to relax the preparation stages.
 struct FireSettings {
-  bool enabled = false;
   double alpha_start = 0.1;  // initial mixing a [-]
   double f_alpha = 0.99;     // a is multiplied by this after each downhill step past n_min [-]
   int n_min = 5;             // downhill steps before a starts to decrease
+  bool enabled = false;
+  std::uint8_t unused[3]{};  // padding made explicit (saved raw in checkpoints: no stray bytes)
 };
+static_assert(sizeof(FireSettings) == 2 * 8 + 4 + 1 + 3, "FireSettings has hidden padding");
 
 // The running state of FIRE (saved in checkpoints).
 struct FireState {
@@ -44,11 +46,20 @@ struct SimulationConfig {
                                    // the first build always sorts when > 0)
   bool ledger = true;              // keep the energy ledger (does not change the trajectory)
   std::array<bool, walls::kWallCount> wall_enabled{true, true, true, true, true, true};
+  std::uint8_t unused_a[5]{};      // padding made explicit (saved raw in checkpoints)
   walls::ServoSettings servo;      // default servo settings of every wall
   double max_overlap_fraction = 0.3;  // blow-up: overlap > this × smaller radius [-]
   double max_step_fraction = 0.5;     // blow-up: |v| Δt > this × radius per step [-]
   TimeStepPolicy dt_policy = TimeStepPolicy::refuse;
+  std::uint8_t unused_b[4]{};      // padding made explicit
   FireSettings fire;               // FIRE relaxation after each step (off by default)
 };
+// 5 doubles, sort_every, ledger, wall_enabled, dt_policy and the two explicit paddings, and
+// the structs (each without hidden padding itself)
+static_assert(sizeof(SimulationConfig) == 5 * 8 + 4 + 1 + walls::kWallCount + 5 + 4 + 4 +
+                                              sizeof(contact::ModelParams) +
+                                              sizeof(contact::WallModel) + sizeof(Vec3) +
+                                              sizeof(walls::ServoSettings) + sizeof(FireSettings),
+              "SimulationConfig has hidden padding");
 
 }  // namespace granlab::engine

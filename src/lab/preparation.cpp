@@ -113,7 +113,9 @@ std::string preparation_text(const PreparationInputs& in) {
   }
   out.number("isotropic.stress_tolerance", vertical_stress_tolerance);
   {
-    const auto& [E, xi, mu, beta, zeta_c, c_n, c_s, rolling, twisting, equal_stiffness] = model;
+    // (padding: the explicit padding bytes, no value)
+    const auto& [E, xi, mu, beta, zeta_c, c_n, c_s, rolling, twisting, equal_stiffness, padding] =
+        model;
     out.number("preparation_model.E", E);
     out.number("preparation_model.xi", xi);
     out.number("preparation_model.mu", mu);
@@ -126,7 +128,7 @@ std::string preparation_text(const PreparationInputs& in) {
     out.flag("preparation_model.equal_stiffness", equal_stiffness);
   }
   {
-    const auto& [K_n, mu, rolling, twisting] = wall;
+    const auto& [K_n, mu, rolling, twisting, padding] = wall;
     out.number("wall.K_n", K_n);
     out.number("wall.mu", mu);
     out.flag("wall.rolling", rolling);

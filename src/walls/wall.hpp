@@ -4,6 +4,7 @@
 // or servo-controlled to a target normal stress (servo.hpp).
 
 #include <array>
+#include <cstdint>
 #include <string_view>
 
 #include "core/vec3.hpp"
@@ -16,7 +17,7 @@ inline constexpr int axis_of(WallId w) { return static_cast<int>(w) / 2; }
 inline constexpr bool is_upper(WallId w) { return static_cast<int>(w) % 2 == 1; }
 std::string_view wall_name(WallId w);  // "x-", "x+", ...
 
-enum class WallMode { fixed, velocity, servo };
+enum class WallMode : std::int32_t { fixed, velocity, servo };
 
 // PFC-style servo settings (servo.hpp).
 struct ServoSettings {
@@ -26,13 +27,15 @@ struct ServoSettings {
   // the assembly's response, so the wall is slow where the assembly is loose); true = the
   // response measured over the last steps (Wall::response_stiffness), at most Σ K_n.
   bool measured_stiffness = false;
+  std::uint8_t unused[7]{};  // padding made explicit (saved raw in checkpoints: no stray bytes)
 };
+static_assert(sizeof(ServoSettings) == 2 * 8 + 1 + 7, "ServoSettings has hidden padding");
 
 struct Wall {
-  bool enabled = true;          // a disabled wall has no contacts (open side)
   double position = 0.0;        // coordinate of the plane along its axis [m]
   double start_position = 0.0;  // position when the simulation was built [m]
   WallMode mode = WallMode::fixed;
+  int contacts = 0;             // number of current contacts
   double velocity = 0.0;        // along +axis [m/s]; prescribed, or the servo's last output
   double target_stress = 0.0;   // servo target normal stress, compressive > 0 [Pa]
   ServoSettings servo;
@@ -43,11 +46,14 @@ struct Wall {
   // force per unit inward displacement, taken at once when it rises and relaxed by a tenth
   // per step when it falls (≥ 0) [N/m].
   double response_stiffness = 0.0;
-  int contacts = 0;             // number of current contacts
   double work = 0.0;            // boundary work done on the particles, Σ F·Δu (trapezoidal) [J]
+  bool enabled = true;          // a disabled wall has no contacts (open side)
+  std::uint8_t unused[7]{};     // padding made explicit (saved raw in checkpoints)
 
   double displacement() const { return position - start_position; }  // [m]
 };
+static_assert(sizeof(Wall) == 7 * 8 + 4 + 4 + sizeof(ServoSettings) + sizeof(Vec3) + 1 + 7,
+              "Wall has hidden padding");
 
 // Unit normal of a wall pointing into the box (towards the particles).
 inline Vec3 inward_normal(WallId w) {

@@ -1,7 +1,7 @@
 // Kill tests (docs/outputs.md, "Checkpoints"): a small run killed by SIGKILL at random points
 // in each of its stages, then continued with `granlab run --resume DIR`, gives every output file
 // byte for byte as a run that never stopped (summary.json less its wall clock) — history.csv,
-// fabric.csv, psd.csv, warnings.txt and the snapshots. The kill points are
+// fabric.csv, psd.csv, warnings.txt, the snapshots and the saved states. The kill points are
 // drawn, per seed, inside each stage: once the run's newest checkpoint is that of the stage's
 // start, after a random fraction of the stage's length in the uninterrupted run.
 

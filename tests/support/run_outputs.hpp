@@ -41,11 +41,8 @@ inline std::string summary_less_wall_clock(const std::string& text) {
   return out;
 }
 
-// The names of the files that differ between two run folders (every result file and the
-// snapshots; summary.json less wall clock); empty when they are the same. The saved states are
-// not compared byte for byte: a state holds raw images of settings structs whose padding bytes
-// are not values (two processes may leave different bytes there); what a state holds is
-// checked by the results of the stages run from it. With
+// The names of the files that differ between two run folders (every result file, the saved
+// states and the snapshots; summary.json less wall clock); empty when they are the same. With
 // `a_path`, `b_path`: that path in a's files is read as b's (runs whose inputs lie in other
 // folders, e.g. two campaigns).
 inline std::vector<std::string> differing_outputs(const std::filesystem::path& a,
@@ -53,12 +50,13 @@ inline std::vector<std::string> differing_outputs(const std::filesystem::path& a
                                                   const std::string& a_path = {},
                                                   const std::string& b_path = {}) {
   namespace fs = std::filesystem;
-  std::vector<std::string> names = {"history.csv",  "fabric.csv",    "psd.csv",
-                                    "warnings.txt", "snapshots.pvd", "config.resolved.toml"};
+  std::vector<std::string> names = {"history.csv",   "fabric.csv",      "psd.csv",
+                                    "warnings.txt",  "snapshots.pvd",   "prepared.state",
+                                    "isotropic.state", "config.resolved.toml"};
   if (fs::is_directory(a / "snapshots"))
     for (const auto& e : fs::directory_iterator(a / "snapshots"))
       names.push_back("snapshots/" + e.path().filename().string());
-  std::sort(names.begin() + 6, names.end());
+  std::sort(names.begin() + 8, names.end());
   std::vector<std::string> out;
   for (const auto& n : names)
     if (fs::exists(a / n) != fs::exists(b / n) ||
