@@ -168,7 +168,8 @@ void merge(toml::table& into, const toml::table& over) {
     if (mine != nullptr && mine->is_table() && v.is_table())
       merge(*mine->as_table(), *v.as_table());
     else
-      v.visit([&](auto&& x) { into.insert_or_assign(k, x); });
+      // (the binding is captured through a reference of its own: clang before 16 cannot)
+      v.visit([&into, &key = k](auto&& x) { into.insert_or_assign(key, x); });
   }
 }
 
