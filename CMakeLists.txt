@@ -17,6 +17,7 @@ option(GRANLAB_WERROR "Treat warnings as errors" ON)
 option(GRANLAB_TESTS "Build the test suite" ON)
 option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: the force loop's packs of 4 lanes with AVX, 8 with AVX-512)" ON)
 set(GRANLAB_PACK_WIDTH "" CACHE STRING "Lanes per pack in the force loop: 1, 4 or 8 (empty: the widest register of the target)")
+option(GRANLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
@@ -24,6 +25,11 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# The fuzz build (docs/hardening.md): every module instrumented for libFuzzer, ASan and UBSan.
+if(GRANLAB_FUZZ)
+  include(tests/fuzz/flags.cmake)
+endif()
 
 # Warnings only: they never change the generated code. (-Wno-psabi: the packs of core/pack.hpp
 # are passed by value between inline functions only; GCC's note that a wide vector's ABI
@@ -99,4 +105,7 @@ target_compile_definitions(granlab_cli PRIVATE GRANLAB_PYTHON_DIR="${CMAKE_SOURC
 if(GRANLAB_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GRANLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

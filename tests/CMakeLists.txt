@@ -31,6 +31,7 @@ granlab_test(runs granlab_runs)
 granlab_test(cli granlab_cli)
 granlab_test(analysis granlab_analysis)
 granlab_test(campaign granlab_runs)
+granlab_test(fuzz granlab_runs granlab_probe granlab_engine)  # fuzz inputs replayed (docs/hardening.md)
 granlab_test(architecture)
 target_compile_definitions(test_architecture PRIVATE
   GRANLAB_MODULE_GRAPH="${CMAKE_BINARY_DIR}/module_graph.txt")
