@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages granlab needs to build, test and plot — only those missing.
-# Non-interactive; uses sudo when not run as root.
+# Non-interactive; uses sudo when not run as root. Extra packages as arguments (scripts/fuzz.sh:
+# clang and its libFuzzer runtime).
 set -euo pipefail
 PKGS=(
   g++ cmake make pkg-config
@@ -10,6 +11,7 @@ PKGS=(
   nlohmann-json3-dev    # summary.json and the other JSON files
   libgtest-dev libgmock-dev   # tests
   python3-matplotlib python3-numpy   # figures (run with /usr/bin/python3)
+  "$@"
 )
 missing=()
 for p in "${PKGS[@]}"; do
