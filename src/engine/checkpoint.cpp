@@ -135,6 +135,7 @@ class Reader {
  private:
   void take(void* out, std::size_t n) {
     if (n > bytes_.size() - at_) fail("is corrupt (it ends early)");
+    if (n == 0) return;  // an empty array: its data() may be null, which memcpy may not get
     std::memcpy(out, bytes_.data() + at_, n);
     at_ += n;
   }
