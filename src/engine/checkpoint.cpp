@@ -2,7 +2,10 @@
 // little-endian images of trivially copyable structs). The file is a header — magic, version,
 // payload size, checksum of the payload — and the payload, whose first item is the caller's
 // label (text, e.g. the lab's stage and inputs); it is written in one atomic, durable write
-// (core/atomic_file.hpp) and refused whole, naming the file, when any of it does not check.
+// (core/atomic_file.hpp) and refused whole, naming the file, when any of it does not check:
+// the header, and then what the payload holds (every flag and mode a valid value, finite
+// numbers where a simulation has them; check_state), so that a payload of another build or
+// damaged past its checksum is refused rather than used.
 //
 // Saved: config, box, walls, ledger, step and build counters, every particle array (incl. the
 // last forces, needed for the next half-kick) and every active contact by ids with params and
@@ -11,6 +14,8 @@
 // contact is ever missed, the trajectory does not depend on when lists are built, so the
 // continuation is bit-identical (tests/engine/test_checkpoint.cpp).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -144,6 +149,72 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+// The bools and enums of the saved structs, each looked at as bytes (loading any other value
+// as a bool or an enum is undefined): a bool must hold 0 or 1, an enum one of its `count`
+// values. Only a file of another build, or one damaged past its checksum, holds anything else.
+bool is_bool(const bool& b) {
+  unsigned char c;
+  std::memcpy(&c, &b, sizeof c);
+  return c <= 1;
+}
+template <class E>
+bool is_enum(const E& e, int count) {
+  std::underlying_type_t<E> v;
+  std::memcpy(&v, &e, sizeof v);
+  return v >= 0 && v < count;
+}
+bool flags_valid(const SimulationConfig& c, const Box& box,
+                 const std::array<walls::Wall, walls::kWallCount>& walls) {
+  bool ok = is_bool(c.model.rolling) && is_bool(c.model.twisting) &&
+            is_bool(c.model.equal_stiffness) && is_bool(c.wall_model.rolling) &&
+            is_bool(c.wall_model.twisting) && is_bool(c.ledger) &&
+            is_bool(c.servo.measured_stiffness) && is_bool(c.fire.enabled) &&
+            is_enum(c.dt_policy, 2);  // refuse, warn
+  for (const bool& b : c.wall_enabled) ok = ok && is_bool(b);
+  for (const bool& b : box.periodic) ok = ok && is_bool(b);
+  for (const auto& w : walls)
+    ok = ok && is_bool(w.enabled) && is_bool(w.servo.measured_stiffness) &&
+         is_enum(w.mode, 3);  // fixed, velocity, servo
+  return ok;
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// What a running simulation always has (a step that breaks it stops the run first): the box
+// whose non-periodic sides are the walls, finite and not empty; finite particle states,
+// radii, masses and moments of inertia > 0, spread over a finite range (the cell grid spans it).
+void check_state(const Reader& r, const SimulationConfig& cfg, Box box,
+                 const std::array<walls::Wall, walls::kWallCount>& walls, double skin,
+                 int affine_axis, const ParticleSet& ps) {
+  if (!(std::isfinite(cfg.dt) && cfg.dt > 0.0) || !(std::isfinite(skin) && skin >= 0.0))
+    r.fail("is corrupt (its time step or Verlet skin is not a finite number > 0)");
+  if (affine_axis < -1 || affine_axis > 2) r.fail("is corrupt (its affine axis is not -1, 0, 1 or 2)");
+  for (int a = 0; a < 3; ++a) {
+    if (!box.periodic[a]) {
+      box.lo[a] = walls[2 * a].position;
+      box.hi[a] = walls[2 * a + 1].position;
+    }
+    if (!(std::isfinite(box.length(a)) && box.length(a) > 0.0))
+      r.fail("is corrupt (its box or walls on axis " + std::to_string(a) +
+             " do not bound a finite length > 0)");
+  }
+  Vec3 lo{}, hi{};
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!finite(ps.x[i]) || !finite(ps.v[i]) || !finite(ps.w[i]) ||
+        !(std::isfinite(ps.radius[i]) && ps.radius[i] > 0.0) ||
+        !(std::isfinite(ps.mass[i]) && ps.mass[i] > 0.0) ||
+        !(std::isfinite(ps.inertia[i]) && ps.inertia[i] > 0.0))
+      r.fail("is corrupt (particle id " + std::to_string(ps.id[i]) +
+             " has a position, velocity, radius, mass or inertia that is not finite, or a "
+             "radius, mass or inertia that is not > 0)");
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = i == 0 ? ps.x[i][a] : std::min(lo[a], ps.x[i][a]);
+      hi[a] = i == 0 ? ps.x[i][a] : std::max(hi[a], ps.x[i][a]);
+    }
+  }
+  if (!finite(hi - lo)) r.fail("is corrupt (its particles spread beyond any finite range)");
+}
+
 }  // namespace
 
 std::string read_checkpoint_label(const std::string& path) {
@@ -190,6 +261,8 @@ Simulation Simulation::restore(const std::string& path, std::string* label) {
   const auto cfg = r.get<SimulationConfig>();
   const auto box = r.get<Box>();
   const auto walls = r.get<std::array<walls::Wall, walls::kWallCount>>();
+  if (!flags_valid(cfg, box, walls))
+    r.fail("is corrupt (a flag or mode holds no valid value; was it written by another build?)");
   const auto ledger = r.get<EnergyLedger>();
   const auto step = r.get<std::int64_t>();
   const auto builds = r.get<std::int64_t>();
@@ -220,6 +293,7 @@ Simulation Simulation::restore(const std::string& path, std::string* label) {
                           ps.layer.size(), ps.force.size(), ps.torque.size(),
                           ps.damping_force.size(), ps.damping_torque.size()})
     if (len != n) r.fail("has inconsistent particle arrays");
+  check_state(r, cfg, box, walls, skin, affine_axis, ps);
 
   SimulationConfig c = cfg;
   c.skin = skin;
