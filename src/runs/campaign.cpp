@@ -173,6 +173,9 @@ void merge(toml::table& into, const toml::table& over) {
   }
 }
 
+// The most runs a campaign may have (the paper's study has 47).
+constexpr std::size_t kMaxRuns = 1000;
+
 std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : text) {
@@ -285,6 +288,15 @@ CampaignSpec read_campaign_text(const std::string& text, const std::string& file
   set_store.reserve(1024);
   auto add_combos = [&](const std::string& prefix, const std::string& variant,
                         const std::string& from_state, const std::vector<Setting>* sets) {
+    // Counted before the product is made: a few keys with a few values each multiply to more
+    // runs than could ever be run (8 keys x 8 values: 16.8 million), and than fit in memory.
+    std::size_t combos = 1;
+    for (const auto& a : axes_store.back()) combos = std::min(combos * a.values.size(), kMaxRuns + 1);
+    if (pending.size() + combos > kMaxRuns)
+      throw Error(fmt::format("{}: {} makes the campaign more than {} runs: vary fewer keys or "
+                              "values, or split the study into several campaigns",
+                              file, variant.empty() ? "[matrix]" : "variant '" + variant + "'",
+                              kMaxRuns));
     for (const auto& combo : product(axes_store.back())) {
       Pending p{prefix, variant, from_state, {}};
       if (sets != nullptr)

@@ -2,6 +2,7 @@
 // errors before any work, and the preparation key that decides which runs share a sample.
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <set>
 #include <string>
@@ -152,6 +153,19 @@ TEST(CampaignSpec, UnknownCampaignKeysAndMalformedEntriesAreRefused) {
   EXPECT_NE(error_of("[[variant]]\nname = \"a\"\nfrom_state = \"nowhere.state\"\n").find("no such file"),
             std::string::npos);
   EXPECT_NE(error_of("[campaign]\njobs = 0\n").find("campaign.jobs"), std::string::npos);
+}
+
+// Counted before the matrix is expanded: 8 keys x 8 values would be 16.8 million runs.
+TEST(CampaignSpec, MoreThanAThousandRunsAreRefusedBeforeTheMatrixIsExpanded) {
+  std::string huge = "[matrix]\n";
+  for (const char* key : {"model.beta", "model.mu", "model.zeta_c", "model.xi", "seed",
+                          "isotropic.sigma3", "shear.strain_rate", "model.E"})
+    huge += fmt::format("\"{}\" = [1, 2, 3, 4, 5, 6, 7, 8]\n", key);
+  EXPECT_NE(error_of(huge).find("[matrix] makes the campaign more than 1000 runs"), std::string::npos);
+  std::string variants = "[matrix]\n\"seed\" = [1, 2]\n";
+  for (int k = 0; k < 1000; ++k) variants += fmt::format("[[variant]]\nname = \"v{}\"\n", k);
+  EXPECT_NE(error_of(variants).find("variant 'v998' makes the campaign more than 1000 runs"),
+            std::string::npos);
 }
 
 TEST(CampaignSpec, RunsDifferingOnlyAfterPreparationShareOneKey) {
