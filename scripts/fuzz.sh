@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Fuzz the input readers with libFuzzer (docs/hardening.md). Builds the targets of tests/fuzz/
-# with clang, ASan and UBSan into build-fuzz/, makes the seeds that need this build (a real
-# checkpoint), and runs each target for SECONDS from its seeds, its regression inputs and the
-# corpus it grew in earlier runs (build-fuzz/corpus/). Each input that crashes, trips a
-# sanitizer, hangs (-timeout), or takes too much memory (-rss_limit_mb) is copied to
-# tests/fuzz/regressions/<target>/, where the regular suite's test_fuzz replays it; the script
-# then fails. Usage: scripts/fuzz.sh [seconds-per-target (60)] [target ...]
+# with clang, ASan and UBSan into build-fuzz/, makes what needs this build (a real checkpoint
+# as a seed, a dictionary of the config's keys for the TOML targets), and runs each target for
+# SECONDS from its seeds, its regression inputs and the corpus it grew in earlier runs
+# (build-fuzz/corpus/). Each input that crashes, trips a sanitizer, hangs (-timeout), or takes
+# too much memory (-rss_limit_mb) is copied to tests/fuzz/regressions/<target>/, where the
+# regular suite's test_fuzz replays it; the script then fails.
+# Usage: scripts/fuzz.sh [seconds-per-target (60)] [target ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -37,10 +38,12 @@ for t in "${targets[@]}"; do
   for d in tests/fuzz/corpus/$t tests/fuzz/regressions/$t "$out/seeds/$t"; do
     [ -d "$d" ] && dirs+=("$d")
   done
+  dict=()
+  case $t in config|campaign) dict=(-dict="$out/seeds/toml.dict") ;; esac
   echo "fuzz: $t for ${seconds} s"
   status=0
   "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$out/artifacts/$t/" "${dirs[@]}" \
+    -print_final_stats=1 -artifact_prefix="$out/artifacts/$t/" "${dict[@]}" "${dirs[@]}" \
     > "$out/$t.log" 2>&1 || status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/$t.log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$out/$t.log" | tail -1 || true)
