@@ -17,4 +17,21 @@ struct BasicContactState {
 };
 using ContactState = BasicContactState<double>;
 
+// The history's 10 values, each named once, in a fixed order: f(value) for F_s (x, y, z), M_r
+// (x, y, z), M_t, n (x, y, z) — for tables that store them value by value (const or not).
+template <class State, class F>
+[[gnu::always_inline]] inline void for_each_state_value(State& s, F&& f) {
+  f(s.F_s.x);
+  f(s.F_s.y);
+  f(s.F_s.z);
+  f(s.M_r.x);
+  f(s.M_r.y);
+  f(s.M_r.z);
+  f(s.M_t);
+  f(s.n.x);
+  f(s.n.y);
+  f(s.n.z);
+}
+inline constexpr int kStateValues = 10;
+
 }  // namespace granlab::contact

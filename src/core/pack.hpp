@@ -12,7 +12,9 @@
 // more than its lanes one at a time. 8 lanes (one AVX-512 register) are built and tested on
 // request only: on the AVX-512 machines measured they were slower than 4 (docs/benchmark.md).
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 #include "core/lanes.hpp"
@@ -291,6 +293,11 @@ template <int W, class T, class Index>
 template <int W>
 [[gnu::always_inline]] inline Pack<W> load(const double* a) {
   return Pack<W>::from_lanes([&](int l) { return a[l]; });
+}
+// a[0..W-1] = p (one vector store).
+template <int W>
+[[gnu::always_inline]] inline void store(double* a, const Pack<W>& p) {
+  std::memcpy(a, &p.v, sizeof(double) * W);
 }
 
 }  // namespace granlab

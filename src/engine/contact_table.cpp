@@ -24,8 +24,8 @@ void adopt_history(Table& t, const std::vector<std::pair<std::uint64_t, std::uin
       t.active[k] = 1;
       t.flags[k] = history[h].flags;
       t.set_params(k, history[h].params);
-      t.state[k] = history[h].state;
-      t.out[k] = history[h].forces;
+      t.set_state(k, history[h].state);
+      t.set_out(k, history[h].forces);
     }
   }
 }
@@ -36,7 +36,7 @@ std::vector<ContactRecord> PairTable::records(std::span<const ParticleId> ids) c
   std::vector<ContactRecord> recs;
   for (std::size_t k = 0; k < size(); ++k) {
     if (!active[k]) continue;
-    recs.push_back({ids[i[k]], ids[j[k]], params[k], state[k], out[k], flags[k], {}});
+    recs.push_back({ids[i[k]], ids[j[k]], params[k], state_of(k), out_of(k), flags[k], {}});
   }
   std::sort(recs.begin(), recs.end());
   return recs;
@@ -58,9 +58,7 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   active.assign(n, 0);
   flags.assign(n, 0);
   params.assign(n, {});
-  hot.assign(n, {});
-  state.assign(n, {});
-  out.assign(n, {});
+  columns.assign(n);
   dissipation.assign(n, {});
   adopt_history(*this, keys, history);
 

@@ -11,7 +11,9 @@
 #include "contact/law.hpp"
 #include "contact/params.hpp"
 #include "contact/state.hpp"
+#include "core/pack.hpp"
 #include "core/vec3.hpp"
+#include "engine/lane_columns.hpp"
 #include "engine/particles.hpp"
 #include "neighbour/pair_search.hpp"
 
@@ -21,12 +23,15 @@ namespace granlab::engine {
 enum ContactFlag : std::uint8_t { kSliding = 1, kRolling = 2, kTwisting = 4 };
 
 // What the last evaluation of a contact gave, about the centres (for the per-particle sums
-// and for measurements between steps). For a wall contact torque_j is unused.
-struct ContactForces {
-  Vec3 force_i;   // total force on i [N]
-  Vec3 torque_i;  // moment about i's centre [N m]
-  Vec3 torque_j;  // moment about j's centre [N m]
+// and for measurements between steps). For a wall contact torque_j is unused. V: Vec3 for one
+// contact, VecPack<W> for W of them.
+template <class V>
+struct BasicContactForces {
+  V force_i;   // total force on i [N]
+  V torque_i;  // moment about i's centre [N m]
+  V torque_j;  // moment about j's centre [N m]
 };
+using ContactForces = BasicContactForces<Vec3>;
 
 // One active contact, by ids: what survives rebuilds and goes into checkpoints — the history
 // and everything a measurement reads (the last forces and flags), so that a restored or
@@ -50,19 +55,57 @@ static_assert(sizeof(ContactRecord) == 2 * 8 + sizeof(contact::ContactParams) +
                                            sizeof(contact::ContactState) + sizeof(ContactForces) + 8,
               "ContactRecord has hidden padding");
 
-// The springs and limits the law reads at every step (contact::for_each_spring_param), in one
-// cache line: a hot copy of part of a pair's ContactParams (PairTable::set_params keeps both).
-// The rest (r̄, R, the dashpots) is read where a contact forms, is measured, or has dashpots.
-struct alignas(64) HotParams {
-  double K_n = 0.0, K_s = 0.0, K_r = 0.0, K_t = 0.0;  // [N/m], [N/m], [N m/rad], [N m/rad]
-  double mu = 0.0, roll_cap_per_Fn = 0.0, twist_cap_per_Fn = 0.0;  // [-], [m], [m]
+// What the pair table keeps value by value (lane_columns.hpp), each list named once:
+// the history (contact::for_each_state_value), the last forces, and the springs and limits
+// the law reads at every step (contact::for_each_spring_param: a hot copy of part of a pair's
+// ContactParams; the rest — r̄, R, the dashpots — is read where a contact forms, is measured,
+// or has dashpots).
+struct StateValues {
+  template <class S>
+  using Of = contact::BasicContactState<S>;
+  static constexpr int count = contact::kStateValues;
+  template <class X, class F>
+  [[gnu::always_inline]] static void each(X& x, F&& f) { contact::for_each_state_value(x, f); }
 };
-static_assert(sizeof(HotParams) == 64);
-inline HotParams hot_params(const contact::ContactParams& p) {
-  HotParams h;
-  contact::for_each_spring_param([&](auto field) { field(h) = field(p); });
-  return h;
-}
+struct ForceValues {
+  template <class S>
+  using Of = BasicContactForces<VecOf<S>>;
+  static constexpr int count = 9;
+  static constexpr int force_i = 0, torque_i = 3, torque_j = 6;  // the first value of each
+  template <class X, class F>
+  [[gnu::always_inline]] static void each(X& x, F&& f) {
+    f(x.force_i.x);
+    f(x.force_i.y);
+    f(x.force_i.z);
+    f(x.torque_i.x);
+    f(x.torque_i.y);
+    f(x.torque_i.z);
+    f(x.torque_j.x);
+    f(x.torque_j.y);
+    f(x.torque_j.z);
+  }
+};
+struct SpringValues {
+  template <class S>
+  using Of = contact::BasicContactParams<S>;
+  static constexpr int count = 7;
+  template <class X, class F>
+  [[gnu::always_inline]] static void each(X& x, F&& f) {
+    contact::for_each_spring_param([&](auto field) { f(field(x)); });
+  }
+};
+// The width of the pair table's blocks: that of the engine's packs.
+template <int W>
+struct PairColumns {
+  LaneColumns<StateValues, W> state;  // valid while active
+  LaneColumns<ForceValues, W> out;    // last evaluation (zero while not active)
+  LaneColumns<SpringValues, W> hot;   // the law's part of params (PairTable::set_params)
+  void assign(std::size_t n) {
+    state.assign(n);
+    out.assign(n);
+    hot.assign(n);
+  }
+};
 
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
 // the normal points from j to i (docs/contact-model.md, "Kinematics").
@@ -81,18 +124,22 @@ class PairTable {
   std::vector<std::uint8_t> active;            // touching at the last evaluation
   std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
   std::vector<contact::ContactParams> params;  // valid while active (write with set_params)
-  std::vector<HotParams> hot;                  // the law's part of params (set_params)
-  std::vector<contact::ContactState> state;    // valid while active
-  std::vector<ContactForces> out;              // last evaluation (valid while active)
+  // The history, the last forces and the law's springs, in blocks of the engine's pack width:
+  // the pair pass streams them (pair_pass.hpp).
+  PairColumns<kPackWidth> columns;
   std::vector<contact::Dissipation> dissipation;  // last step's (ledger on) [J]
   void set_params(std::size_t k, const contact::ContactParams& p) {
     params[k] = p;
-    hot[k] = hot_params(p);
+    columns.hot.set(k, p);
   }
+  contact::ContactState state_of(std::size_t k) const { return columns.state.get(k); }
+  void set_state(std::size_t k, const contact::ContactState& s) { columns.state.set(k, s); }
+  ContactForces out_of(std::size_t k) const { return columns.out.get(k); }
+  void set_out(std::size_t k, const ContactForces& o) { columns.out.set(k, o); }
   // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
   // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs
   // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]). A pair
-  // that is not touching has out[k] = 0, so the per-particle sums need no test.
+  // that is not touching has out_of(k) = 0, so the per-particle sums need no test.
   std::vector<std::uint32_t> inc_start, inc_mid, inc;
 };
 
@@ -113,6 +160,9 @@ class WallContactTable {
   std::vector<ContactForces> out;              // on the particle (torque_j unused)
   std::vector<contact::Dissipation> dissipation;
   void set_params(std::size_t k, const contact::ContactParams& q) { params[k] = q; }
+  contact::ContactState state_of(std::size_t k) const { return state[k]; }
+  void set_state(std::size_t k, const contact::ContactState& s) { state[k] = s; }
+  void set_out(std::size_t k, const ContactForces& o) { out[k] = o; }
   // Per particle index, its wall contacts are entries [first[p], first[p] + count[p]).
   std::vector<std::uint32_t> first;
   std::vector<std::uint8_t> count;

@@ -31,7 +31,7 @@ struct ContactView {
   double rolling_ratio = 0.0;   // |M_r| / (ζ_c F_n R / 4)
   double twisting_ratio = 0.0;  // |M_t| / (0.65 μ F_n R)
   const contact::ContactParams* params = nullptr;
-  const contact::ContactState* state = nullptr;
+  contact::ContactState state;  // the stored history
 };
 
 }  // namespace granlab::engine

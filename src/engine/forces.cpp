@@ -1,4 +1,4 @@
-// The contact passes: every candidate pair (pair_pass.hpp, pair_batch.hpp) and wall contact
+// The contact passes: every candidate pair (pair_pass.hpp) and wall contact
 // evaluated through the contact law (src/contact) into contact-indexed arrays. Each contact is
 // independent (parallel, any schedule); the per-particle sums are taken afterwards in a fixed
 // order (step.cpp).
@@ -23,11 +23,11 @@ template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
   PairTable& t = pairs_;
   const std::size_t n = t.size();
-  const PairPass<Ledger, Dashpots> pass{
-      P_.x.data(),    P_.v.data(),   P_.w.data(),     P_.radius.data(), t.i.data(),
-      t.j.data(),     t.active.data(), t.flags.data(), t.params.data(),  t.hot.data(),
-      t.state.data(), t.out.data(),  t.dissipation.data(), cfg_.model,   MinimumImage(box_),
-      dt_eval,        cfg_.max_overlap_fraction};
+  const PairPass<kPackWidth, Ledger, Dashpots> pass{
+      P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
+      t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
+      t.params.data(), &t.columns,       t.dissipation.data(), cfg_.model,
+      MinimumImage(box_), dt_eval,       cfg_.max_overlap_fraction};
   // The table in the ledger's reduction blocks (reduction.hpp); with the ledger, each block's
   // dissipation is summed right after the block is evaluated, while it is in cache, in index
   // order: the same bits as a block_sum over the table afterwards.

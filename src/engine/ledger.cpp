@@ -23,7 +23,7 @@ contact::ElasticEnergy Simulation::elastic_energy_now() const {
   using contact::ElasticEnergy;
   ElasticEnergy total = block_sum<ElasticEnergy>(pairs_.size(), [&](std::size_t k) {
     if (!pairs_.active[k]) return ElasticEnergy{};
-    return contact::elastic_energy(pairs_.params[k], pairs_.state[k], pair_overlap(k));
+    return contact::elastic_energy(pairs_.params[k], pairs_.state_of(k), pair_overlap(k));
   });
   total += block_sum<ElasticEnergy>(wall_contacts_.size(), [&](std::size_t k) {
     if (!wall_contacts_.active[k]) return ElasticEnergy{};

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "engine/reduction.hpp"
 #include "engine/simulation.hpp"
 #include "neighbour/morton.hpp"
 #include "neighbour/pair_search.hpp"
@@ -28,7 +29,19 @@ void Simulation::rebuild_neighbours(bool allow_sort, bool sort_now) {
 void Simulation::rebuild_tables(const BuildFrame& at,
                                 const std::vector<ContactRecord>& pair_history,
                                 const std::vector<ContactRecord>& wall_history) {
-  const auto pairs = neighbour::find_pairs(at.x, P_.radius, at.box, skin_);
+  auto pairs = neighbour::find_pairs(at.x, P_.radius, at.box, skin_);
+  // In each block of the table (kReductionBlock pairs of the (a, b) order, the unit the pair
+  // pass shares among threads), the pairs that overlap now first, then the rest, each part in
+  // (a, b) order: the contacts of the coming steps are then consecutive, whole packs of them
+  // (pair_pass.hpp), the rest, mostly apart, costs only its gap test, and the blocks stay
+  // alike in work and in space.
+  const auto overlapping = [&](const neighbour::Pair& p) {
+    const double reach = P_.radius[p.a] + P_.radius[p.b];
+    return norm2(at.box.minimum_image(at.x[p.a] - at.x[p.b])) < reach * reach;
+  };
+  for (std::size_t b = 0; b < pairs.size(); b += kReductionBlock)
+    std::stable_partition(pairs.begin() + b, pairs.begin() + std::min(pairs.size(), b + kReductionBlock),
+                          overlapping);
   pairs_.rebuild(pairs, P_.id, pair_history);
 
   std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates;

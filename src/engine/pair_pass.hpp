@@ -2,8 +2,9 @@
 // What the pair pass does to one entry k of the pair table (forces.cpp runs it over the table):
 // the gap test, the contact bookkeeping (a contact that opened loses its history, a new one
 // gets its parameters once), and the contact law (src/contact) for one touching contact or for
-// W of them at once on packs of W lanes (core/pack.hpp), which gives each contact the bits of
-// the one-contact law; and pair_range, the loop over a range of the table. Internal to the
+// a block of W consecutive entries at once on packs of W lanes (core/pack.hpp), which gives
+// each contact the bits of the one-contact law; and pair_range, the loop over a range of the
+// table. Internal to the
 // engine; a header so that the pack path can be tested entry by entry against the one-contact
 // path (tests/engine/test_pair_pass.cpp).
 
@@ -17,7 +18,6 @@
 #include "core/box.hpp"
 #include "core/pack.hpp"
 #include "engine/contact_table.hpp"
-#include "engine/pair_batch.hpp"
 
 namespace granlab::engine {
 
@@ -36,18 +36,17 @@ struct Gap {
 };
 
 // The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
-// cannot then alias the vectors' own bookkeeping), with the model and the step. Ledger: the
-// law also gives each contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
-template <bool Ledger, bool Dashpots>
+// cannot then alias the vectors' own bookkeeping), with the model and the step. W: the width
+// of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
+// contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
+template <int W, bool Ledger, bool Dashpots>
 struct PairPass {
   const Vec3 *x, *v, *w;  // particle positions [m], velocities [m/s], spins [rad/s]
   const double* r;        // radii [m]
   const std::uint32_t *ti, *tj;
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
-  HotParams* hot;
-  contact::ContactState* state;
-  ContactForces* out;
+  PairColumns<W>* columns;  // history, last forces, the law's springs
   contact::Dissipation* diss;
   contact::ModelParams model;
   MinimumImage image;
@@ -63,7 +62,6 @@ struct PairPass {
     return {d, dist2, dist2 < reach * reach};
   }
   // Candidates k .. k+W-1, with the same operations lane by lane.
-  template <int W>
   Gap<Pack<W>> gaps(std::size_t k) const {
     const VecPack<W> s = gather<W>(x, ti + k) - gather<W>(x, tj + k);
     const VecPack<W> d{MinimumImage::one(s.x, Pack<W>(image.L.x), Pack<W>(image.half.x)),
@@ -80,80 +78,89 @@ struct PairPass {
     if (!touching) {
       active[k] = 0;
       flags[k] = 0;
-      state[k] = {};
-      out[k] = {};  // the per-particle sums add it unconditionally
+      columns->state.set(k, {});
+      columns->out.set(k, {});  // the per-particle sums add it unconditionally
     } else {
       params[k] = contact::sphere_sphere_params(model, r[ti[k]], r[tj[k]]);
-      hot[k] = hot_params(params[k]);  // as PairTable::set_params
-      state[k] = {};
+      columns->hot.set(k, params[k]);  // as PairTable::set_params
+      columns->state.set(k, {});
       active[k] = 1;
     }
   }
-  // Start fetching what the law will read of candidate k's partner j (a batch evaluates it later).
+  // Start fetching what the law will read of the partners j of candidates k .. k+W-1.
   void prefetch(std::size_t k) const {
-    __builtin_prefetch(&v[tj[k]]);
-    __builtin_prefetch(&w[tj[k]]);
+    for (int l = 0; l < W; ++l) {
+      __builtin_prefetch(&v[tj[k + l]]);
+      __builtin_prefetch(&w[tj[k + l]]);
+    }
   }
 
   // --- the law (docs/contact-model.md, "The law, in order") ---
   // One touching contact k. Returns whether its overlap exceeds the blow-up limit.
-  bool one(std::uint32_t k, const Vec3& d, double dist2) const {
+  bool one(std::size_t k, const Vec3& d, double dist2) const {
     const std::uint32_t i = ti[k], j = tj[k];
     const contact::ContactMotion m =
         contact::sphere_sphere_motion_touching(d, dist2, v[i], w[i], r[i], v[j], w[j], r[j], dt);
-    const contact::ContactResult res = contact::evaluate_as<Ledger, Dashpots>(params[k], state[k], m);
-    out[k] = {res.force_i, res.torque_i, res.torque_j};
+    contact::ContactState s = columns->state.get(k);
+    const contact::ContactResult res = contact::evaluate_as<Ledger, Dashpots>(params[k], s, m);
+    columns->state.set(k, s);
+    columns->out.set(k, {res.force_i, res.torque_i, res.torque_j});
     flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
     if constexpr (Ledger) diss[k] = res.dissipated;
     return m.u_n > max_overlap_fraction * std::min(r[i], r[j]);
   }
-  // W touching contacts k[0..W-1], separations and |d|² per lane in dx, dy, dz, dist2.
-  template <int W>
-  bool pack(const std::uint32_t* k, const double* dx, const double* dy, const double* dz,
-            const double* dist2) const {
-    std::uint32_t i[W], j[W];
-    for (int l = 0; l < W; ++l) {
-      i[l] = ti[k[l]];
-      j[l] = tj[k[l]];
-    }
+  // The W candidates k .. k+W-1 (k a multiple of W; one block of the columns) on one pack,
+  // their gaps g: the law runs on every lane and keeps the results of the touching ones. The
+  // others, apart (finite separations, negative overlaps) and holding zero history and forces,
+  // keep their values. Returns whether a touching overlap exceeds the blow-up limit.
+  bool pack(std::size_t k, const Gap<Pack<W>>& g) const {
+    const Mask<W> on = g.touching;
+    const std::uint32_t *i = ti + k, *j = tj + k;
     const Pack<W> ri = gather<W>(r, i), rj = gather<W>(r, j);
     const auto m = contact::sphere_sphere_motion_touching<Pack<W>>(
-        VecPack<W>{load<W>(dx), load<W>(dy), load<W>(dz)}, load<W>(dist2), gather<W>(v, i),
-        gather<W>(w, i), ri, gather<W>(v, j), gather<W>(w, j), rj, Pack<W>(dt));
-    contact::BasicContactState<Pack<W>> s = contact::load_state<W>(state, k);
-    const auto res = contact::evaluate_as<Ledger, Dashpots>(
-        contact::load_params<W, Dashpots>(hot, params, k), s, m);
-    for (int l = 0; l < W; ++l) {
-      state[k[l]] = contact::state_lane(s, l);
-      out[k[l]] = {lane(res.force_i, l), lane(res.torque_i, l), lane(res.torque_j, l)};
-      flags[k[l]] = flags_of(res.sliding[l], res.rolling[l], res.twisting[l]);
-      if constexpr (Ledger) diss[k[l]] = contact::dissipation_lane(res.dissipated, l);
-    }
-    return any_lane(m.u_n > max_overlap_fraction * select(rj < ri, rj, ri));  // as std::min
+        g.d, g.dist2, gather<W>(v, i), gather<W>(w, i), ri, gather<W>(v, j), gather<W>(w, j), rj,
+        Pack<W>(dt));
+    contact::BasicContactState<Pack<W>> s = columns->state.load(k);
+    contact::BasicContactParams<Pack<W>> p = columns->hot.load(k);
+    if constexpr (Dashpots)
+      contact::for_each_dashpot_param([&](auto field) {
+        field(p) = Pack<W>::from_lanes([&](int l) { return field(params[k + l]); });
+      });
+    const auto res = contact::evaluate_as<Ledger, Dashpots>(p, s, m);
+    columns->state.store_where(k, s, on);
+    columns->out.store_where(k, {res.force_i, res.torque_i, res.torque_j}, on);
+    const Mask<W> sliding = res.sliding && on, rolling = res.rolling && on,
+                  twisting = res.twisting && on;
+    for (int l = 0; l < W; ++l) flags[k + l] = flags_of(sliding[l], rolling[l], twisting[l]);
+    if constexpr (Ledger)
+      for (int l = 0; l < W; ++l)
+        if (on[l]) diss[k + l] = contact::dissipation_lane(res.dissipated, l);
+    return any_lane(on && m.u_n > max_overlap_fraction * select(rj < ri, rj, ri));  // as std::min
   }
 };
 
-// Pairs [begin, end) of the table, W lanes per pack (forces.cpp uses kPackWidth): the gap test
-// (W candidates at once when W > 1), the contact bookkeeping, and the touching contacts into
-// the batch that runs the law on them. Returns whether an overlap exceeded the blow-up limit.
+// Pairs [begin, end) of the table (begin a multiple of W): the gap test, the contact
+// bookkeeping, and the law on the touching contacts — W consecutive candidates at a time when
+// W > 1, as the table's blocks hold them (the neighbour build puts the pairs that overlap
+// first, so whole packs of them touch), the remainder one by one. Returns whether an overlap
+// exceeded the blow-up limit.
 template <int W, bool Ledger, bool Dashpots>
-bool pair_range(const PairPass<Ledger, Dashpots> pass, std::size_t begin, std::size_t end) {
-  PairBatch<W, PairPass<Ledger, Dashpots>> batch(pass);
+bool pair_range(const PairPass<W, Ledger, Dashpots>& pass, std::size_t begin, std::size_t end) {
+  bool bad = false;
   std::size_t k = begin;
   if constexpr (W > 1)
     for (; k + W <= end; k += W) {
-      const Gap<Pack<W>> g = pass.template gaps<W>(k);
-      for (int l = 0; l < W; ++l) {
-        pass.track(k + l, g.touching[l]);
-        batch.push_if(g.touching[l], static_cast<std::uint32_t>(k + l), lane(g.d, l), g.dist2[l]);
-      }
+      if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
+      const Gap<Pack<W>> g = pass.gaps(k);
+      for (int l = 0; l < W; ++l) pass.track(k + l, g.touching[l]);
+      if (any_lane(g.touching)) bad = pass.pack(k, g) || bad;
     }
   for (; k < end; ++k) {
     const Gap<double> g = pass.gap(k);
     pass.track(k, g.touching);
-    batch.push_if(g.touching, static_cast<std::uint32_t>(k), g.d, g.dist2);
+    if (g.touching) bad = pass.one(k, g.d, g.dist2) || bad;
   }
-  return batch.finish();
+  return bad;
 }
 
 }  // namespace granlab::engine

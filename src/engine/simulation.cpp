@@ -213,12 +213,13 @@ double reassign_params(Table& table, ParamsOf params_of, OverlapOf overlap_of) {
   for (std::size_t k = 0; k < table.size(); ++k) {
     if (!table.active[k]) continue;
     const double u_n = overlap_of(k);
-    before += contact::elastic_energy(table.params[k], table.state[k], u_n).total();
+    contact::ContactState s = table.state_of(k);
+    before += contact::elastic_energy(table.params[k], s, u_n).total();
     table.set_params(k, params_of(k));
-    contact::ContactState& s = table.state[k];
     if (table.params[k].K_s <= 0.0) s.F_s = {};  // a spring that no longer exists holds nothing
     if (table.params[k].K_r <= 0.0) s.M_r = {};
     if (table.params[k].K_t <= 0.0) s.M_t = 0.0;
+    table.set_state(k, s);
     after += contact::elastic_energy(table.params[k], s, u_n).total();
   }
   return after - before;
@@ -288,7 +289,7 @@ double ratio(double value, double cap) { return cap > 0.0 ? value / cap : 0.0; }
 
 void fill_limits(ContactView& c, std::uint8_t flags) {
   const contact::ContactParams& p = *c.params;
-  const contact::ContactState& s = *c.state;
+  const contact::ContactState& s = c.state;
   c.F_s = s.F_s;
   c.M_r = s.M_r;
   c.M_t = s.M_t;
@@ -314,9 +315,9 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     c.normal = d / norm(d);
     c.overlap = pair_overlap(k);
     c.contact_point = P_.x[i] - c.normal * (P_.radius[i] - 0.5 * c.overlap);
-    c.force_i = pairs_.out[k].force_i;
+    c.force_i = pairs_.out_of(k).force_i;
     c.params = &pairs_.params[k];
-    c.state = &pairs_.state[k];
+    c.state = pairs_.state_of(k);
     c.F_n_elastic = c.params->K_n * c.overlap;
     fill_limits(c, pairs_.flags[k]);
     visit(c);
@@ -335,7 +336,7 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     c.contact_point = P_.x[i] - c.normal * gap;
     c.force_i = wall_contacts_.out[k].force_i;
     c.params = &wall_contacts_.params[k];
-    c.state = &wall_contacts_.state[k];
+    c.state = wall_contacts_.state[k];
     c.F_n_elastic = c.params->K_n * c.overlap;
     fill_limits(c, wall_contacts_.flags[k]);
     visit(c);

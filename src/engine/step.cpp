@@ -68,20 +68,19 @@ void Simulation::integrate_first_half() {
 // The contact force and moment on particle p, in the fixed order that makes results
 // independent of the thread count: its pairs in increasing partner id — first where p is j
 // (receives −F_i and torque_j), then where p is i — then its walls. Pairs not touching
-// contribute exact zeros (out[k] = 0; f never is −0).
+// contribute exact zeros (out_of(k) = 0; f never is −0).
 inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const {
   const std::uint32_t* inc = pairs_.inc.data();
-  const ContactForces* out = pairs_.out.data();
+  const auto& out = pairs_.columns.out;
+  using V = ForceValues;
   const std::uint32_t mid = pairs_.inc_mid[p], end = pairs_.inc_start[p + 1];
   for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) {
-    const ContactForces& o = out[inc[e]];
-    f -= o.force_i;
-    m += o.torque_j;
+    f -= out.vec(inc[e], V::force_i);
+    m += out.vec(inc[e], V::torque_j);
   }
   for (std::uint32_t e = mid; e < end; ++e) {
-    const ContactForces& o = out[inc[e]];
-    f += o.force_i;
-    m += o.torque_i;
+    f += out.vec(inc[e], V::force_i);
+    m += out.vec(inc[e], V::torque_i);
   }
   const std::uint32_t w0 = wall_contacts_.first[p];
   for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {

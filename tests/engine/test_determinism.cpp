@@ -1,4 +1,5 @@
-// Bit-identical results: 1 vs 2 threads, repeats, ledger on/off, Morton re-sorting on/off.
+// Bit-identical results: 1 vs 2 threads, repeats, ledger on/off, Morton re-sorting on/off, the
+// pair table's layout (candidate sets, their order and the rebuilds, by the skin).
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -27,7 +28,7 @@ struct Outcome {
 // alpha < 0: the config's local damping throughout; else alpha for the first third, none for
 // the second, alpha again for the last (the undamped path skips the damping terms).
 Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 300,
-                 double alpha = -1.0) {
+                 double alpha = -1.0, double skin = 2e-6) {
   omp_set_num_threads(threads);
   parallel_min_items() = 0;  // parallel regions even for this small system
   testing::Lattice L;
@@ -41,7 +42,7 @@ Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 
   cfg.wall_model.mu = 0.2;
   cfg.ledger = ledger;
   cfg.sort_every = sort_every;
-  cfg.skin = 2e-6;
+  cfg.skin = skin;
   Simulation sim(std::move(ps), box, cfg);
   sim.set_wall_servo(WallId::x_lo, 5e4);
   sim.set_wall_servo(WallId::x_hi, 5e4);
@@ -122,6 +123,25 @@ TEST(Determinism, ReSortingParticlesDoesNotChangeResults) {
   // The ledger sums run in memory order: equal to rounding.
   EXPECT_NEAR(sorted.ledger.elastic.total(), unsorted.ledger.elastic.total(),
               1e-12 * unsorted.ledger.elastic.total());
+}
+
+TEST(Determinism, TheTableLayoutAndItsRebuildsDoNotChangeResults) {
+  // A ten times larger skin: other candidates (twice as many), in another order in the table's
+  // blocks (overlapping pairs first), rebuilt at other steps, re-sorted at other builds. Every
+  // contact and every per-particle sum (by partner id) is the same, so the trajectory is too.
+  const Outcome fine = scenario(2, true, 1);
+  const Outcome wide = scenario(2, true, 1, 300, -1.0, 2e-5);
+  const Outcome wide1 = scenario(1, true, 1, 300, -1.0, 2e-5);
+  EXPECT_GT(fine.builds, 3 * wide.builds);
+  EXPECT_GE(wide.builds, 1);
+  EXPECT_TRUE(testing::identical(fine.snap, wide.snap));
+  EXPECT_TRUE(testing::identical(wide.snap, wide1.snap));
+  EXPECT_EQ(fine.wall_force, wide.wall_force);
+  EXPECT_EQ(fine.wall_pos, wide.wall_pos);
+  EXPECT_EQ(wide.ledger.elastic.total(), wide1.ledger.elastic.total());
+  // The ledger sums run in table order: equal to rounding.
+  EXPECT_NEAR(fine.ledger.elastic.total(), wide.ledger.elastic.total(),
+              1e-12 * fine.ledger.elastic.total());
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The engine's pair loop (pair_range of engine/pair_pass.hpp, with engine/pair_batch.hpp) on packs
-// of W lanes gives every table entry the bits of its one-contact path: the gap test, the
+// The engine's pair loop (pair_range of engine/pair_pass.hpp) on blocks of W consecutive
+// candidates, touching or not, gives every table entry the bits of its one-contact path: the gap test, the
 // bookkeeping of contacts that open and close, the law with its history, forces, flags and
 // dissipation, and the blow-up flag. Over many steps of random particles, for every pack width a build can use
 // (4 and 8 compile on any target) and for the width this build runs (kPackWidth).
@@ -14,7 +14,7 @@
 
 #include "contact/model.hpp"
 #include "core/pack.hpp"
-#include "engine/pair_batch.hpp"
+#include "engine/lane_columns.hpp"
 #include "engine/pair_pass.hpp"
 
 namespace granlab::engine {
@@ -38,15 +38,13 @@ struct Cloud {
   Box box{{0, 0, 0}, {1.2e-3, 1.2e-3, 1.2e-3}, {true, true, true}};
   contact::ModelParams model;
 
+  template <int W>
   struct Table {
     std::vector<std::uint8_t> active, flags;
     std::vector<contact::ContactParams> params;
-    std::vector<HotParams> hot;
-    std::vector<contact::ContactState> state;
-    std::vector<ContactForces> out;
+    PairColumns<W> columns;
     std::vector<contact::Dissipation> diss;
-    explicit Table(std::size_t n)
-        : active(n), flags(n), params(n), hot(n), state(n), out(n), diss(n) {}
+    explicit Table(std::size_t n) : active(n), flags(n), params(n), diss(n) { columns.assign(n); }
   };
 
   explicit Cloud(std::uint64_t seed, bool dashpots) {
@@ -86,32 +84,31 @@ struct Cloud {
       for (int a = 0; a < 3; ++a) x[p][a] = box.wrap(a, x[p][a]);
     }
   }
-  template <bool Ledger, bool Dashpots>
-  PairPass<Ledger, Dashpots> pass(Table& t, double dt) const {
-    return {x.data(),       v.data(),       w.data(),        r.data(),        ti.data(),
-            tj.data(),      t.active.data(), t.flags.data(),  t.params.data(), t.hot.data(),
-            t.state.data(), t.out.data(),   t.diss.data(),   model,           MinimumImage(box),
-            dt,             0.05};
+  template <bool Ledger, bool Dashpots, int W>
+  PairPass<W, Ledger, Dashpots> pass(Table<W>& t, double dt) const {
+    return {x.data(),        v.data(),   w.data(),      r.data(), ti.data(),         tj.data(),
+            t.active.data(), t.flags.data(), t.params.data(), &t.columns, t.diss.data(), model,
+            MinimumImage(box), dt,       0.05};
   }
 };
 
 // Every candidate through the one-contact path.
-template <bool Ledger, bool Dashpots>
-bool one_by_one(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
+template <int W, bool Ledger, bool Dashpots>
+bool one_by_one(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n) {
   bool bad = false;
   for (std::size_t k = 0; k < n; ++k) {
     const Gap<double> g = pass.gap(k);
     pass.track(k, g.touching);
-    if (g.touching) bad = pass.one(static_cast<std::uint32_t>(k), g.d, g.dist2) || bad;
+    if (g.touching) bad = pass.one(k, g.d, g.dist2) || bad;
   }
   return bad;
 }
 
 // The gap test W candidates at a time gives the one-candidate bits.
 template <int W, bool Ledger, bool Dashpots>
-void expect_gaps_match(const PairPass<Ledger, Dashpots>& pass, std::size_t n) {
+void expect_gaps_match(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n) {
   for (std::size_t k = 0; k + W <= n; k += W) {
-    const Gap<Pack<W>> g = pass.template gaps<W>(k);
+    const Gap<Pack<W>> g = pass.gaps(k);
     for (int l = 0; l < W; ++l) {
       const Gap<double> one = pass.gap(k + l);
       ASSERT_TRUE(same_bits(one.d, lane(g.d, l)) && same_bits(one.dist2, g.dist2[l]) &&
@@ -126,7 +123,7 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
   Cloud c(seed, Dashpots);
   const std::size_t n = c.ti.size();
   ASSERT_GT(n, 200u);
-  Cloud::Table scalar(n), packed(n);
+  Cloud::Table<W> scalar(n), packed(n);
   std::mt19937_64 g(seed + 100);
   const double dt = 2e-2;
   int touching_max = 0, opened = 0, sliding = 0;
@@ -134,21 +131,25 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
   for (int step = 0; step < 150; ++step) {
     c.move(g, dt);
     const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n);
-    expect_gaps_match<W>(c.pass<Ledger, Dashpots>(packed, dt), n);
-    const bool bad_packed = pair_range<W>(c.pass<Ledger, Dashpots>(packed, dt), 0, n);
+    expect_gaps_match(c.pass<Ledger, Dashpots>(packed, dt), n);
+    const bool bad_packed = pair_range(c.pass<Ledger, Dashpots>(packed, dt), 0, n);
     EXPECT_EQ(bad_scalar, bad_packed);
     ASSERT_TRUE(same_bytes(scalar.active, packed.active)) << "step " << step;
     ASSERT_TRUE(same_bytes(scalar.flags, packed.flags)) << "step " << step;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!scalar.active[k]) continue;
-      const contact::ContactState &a = scalar.state[k], &b = packed.state[k];
+      // every entry, touching or not: the ones apart hold zero history and forces in both
+      const contact::ContactState a = scalar.columns.state.get(k), b = packed.columns.state.get(k);
       ASSERT_TRUE(same_bits(a.F_s, b.F_s) && same_bits(a.M_r, b.M_r) && same_bits(a.M_t, b.M_t) &&
                   same_bits(a.n, b.n))
           << "history of entry " << k << " at step " << step;
-      const ContactForces &p = scalar.out[k], &q = packed.out[k];
+      const ContactForces p = scalar.columns.out.get(k), q = packed.columns.out.get(k);
       ASSERT_TRUE(same_bits(p.force_i, q.force_i) && same_bits(p.torque_i, q.torque_i) &&
                   same_bits(p.torque_j, q.torque_j))
           << "forces of entry " << k << " at step " << step;
+      if (!scalar.active[k]) {
+        ASSERT_TRUE(same_bits(a.n, Vec3{}) && same_bits(p.force_i, Vec3{})) << "entry " << k;
+        continue;
+      }
       if constexpr (Ledger) {
         const contact::Dissipation &d = scalar.diss[k], &e = packed.diss[k];
         ASSERT_TRUE(same_bits(d.D_s, e.D_s) && same_bits(d.D_r, e.D_r) && same_bits(d.D_t, e.D_t) &&
@@ -182,21 +183,71 @@ TEST(PairPass, ThisBuildsWidthMatchesOneByOne) {
   }
 }
 
-// The hot copy holds exactly the springs and limits of the full parameters.
-TEST(PairPass, HotParamsCopyTheSpringFields) {
-  contact::ContactParams p;
-  double value = 1.0;
-  contact::for_each_spring_param([&](auto field) { field(p) = value++; });
-  contact::for_each_dashpot_param([&](auto field) { field(p) = value++; });
-  const HotParams h = hot_params(p);
-  EXPECT_EQ(h.K_n, p.K_n);
-  EXPECT_EQ(h.K_s, p.K_s);
-  EXPECT_EQ(h.K_r, p.K_r);
-  EXPECT_EQ(h.K_t, p.K_t);
-  EXPECT_EQ(h.mu, p.mu);
-  EXPECT_EQ(h.roll_cap_per_Fn, p.roll_cap_per_Fn);
-  EXPECT_EQ(h.twist_cap_per_Fn, p.twist_cap_per_Fn);
-  EXPECT_EQ(p.c_t, 11.0);  // 7 springs and limits, then 4 dashpots: every field named once
+// The hot columns hold exactly the springs and limits of the full parameters, lane by lane.
+template <int W>
+void expect_hot_columns_hold_springs() {
+  PairColumns<W> c;
+  c.assign(2 * W + 1);
+  for (std::size_t k = 0; k < 2 * W + 1; ++k) {
+    contact::ContactParams p;
+    double value = 1.0 + 100.0 * static_cast<double>(k);
+    contact::for_each_spring_param([&](auto field) { field(p) = value++; });
+    contact::for_each_dashpot_param([&](auto field) { field(p) = value++; });
+    c.hot.set(k, p);
+    const contact::ContactParams h = c.hot.get(k);
+    EXPECT_EQ(h.K_n, p.K_n);
+    EXPECT_EQ(h.K_s, p.K_s);
+    EXPECT_EQ(h.K_r, p.K_r);
+    EXPECT_EQ(h.K_t, p.K_t);
+    EXPECT_EQ(h.mu, p.mu);
+    EXPECT_EQ(h.roll_cap_per_Fn, p.roll_cap_per_Fn);
+    EXPECT_EQ(h.twist_cap_per_Fn, p.twist_cap_per_Fn);
+    EXPECT_EQ(h.c_n, 0.0);  // the dashpots are not in the hot copy
+    EXPECT_EQ(p.c_t, 11.0 + 100.0 * static_cast<double>(k));  // 7 springs, then 4 dashpots
+  }
+  const contact::BasicContactParams<Pack<W>> q = c.hot.load(W);  // entries W .. 2W-1
+  for (int l = 0; l < W; ++l) EXPECT_EQ(q.K_n[l], c.hot.get(W + l).K_n) << "lane " << l;
+}
+TEST(PairPass, HotColumnsHoldTheSpringFields) {
+  expect_hot_columns_hold_springs<4>();
+  expect_hot_columns_hold_springs<8>();
+}
+
+// Blocks of W entries: an entry set one by one reads back the same, a block loads as the
+// pack of its entries, and a masked store changes only the lanes of its mask.
+template <int W>
+void expect_columns_lane_by_lane() {
+  LaneColumns<StateValues, W> t;
+  t.assign(3 * W - 1);  // the last block is partial
+  auto state = [](std::size_t k) {
+    const double b = static_cast<double>(k);
+    return contact::ContactState{{b + 0.1, b + 0.2, b + 0.3}, {b + 0.4, b + 0.5, b + 0.6}, b + 0.7,
+                                 {b + 0.8, b + 0.9, b + 1.0}};
+  };
+  for (std::size_t k = 0; k < t.size(); ++k) t.set(k, state(k));
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const contact::ContactState s = t.get(k), e = state(k);
+    ASSERT_TRUE(same_bits(s.F_s, e.F_s) && same_bits(s.M_r, e.M_r) && same_bits(s.M_t, e.M_t) &&
+                same_bits(s.n, e.n))
+        << "entry " << k;
+  }
+  contact::BasicContactState<Pack<W>> q = t.load(W);
+  for (int l = 0; l < W; ++l) {
+    ASSERT_TRUE(same_bits(lane(q.M_r, l), state(W + l).M_r) && same_bits(q.M_t[l], state(W + l).M_t))
+        << "lane " << l;
+  }
+  q.M_t = q.M_t + 1000.0;
+  Mask<W> even{};
+  for (int l = 0; l < W; ++l) even = even || (Pack<W>::from_lanes([&](int m) { return m == l && l % 2 == 0 ? 1.0 : 0.0; }) == 1.0);
+  t.store_where(W, q, even);
+  for (int l = 0; l < W; ++l)
+    EXPECT_EQ(t.get(W + l).M_t, state(W + l).M_t + (l % 2 == 0 ? 1000.0 : 0.0)) << "lane " << l;
+  EXPECT_EQ(t.get(0).M_t, state(0).M_t);  // the other blocks are untouched
+  EXPECT_EQ(t.get(2 * W).M_t, state(2 * W).M_t);
+}
+TEST(PairPass, ColumnsReadLaneByLane) {
+  expect_columns_lane_by_lane<4>();
+  expect_columns_lane_by_lane<8>();
 }
 
 }  // namespace
