@@ -69,6 +69,27 @@ struct MinimumImage {
   }
 };
 
+// Box::wrap for many positions (the drift): the bounds hoisted and the choice made without
+// branches — the same result, bit for bit (a non-periodic axis has bounds ∓∞ and length 0, so
+// nothing moves).
+struct PeriodicWrap {
+  Vec3 lo, hi, L;
+  explicit PeriodicWrap(const Box& b) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = b.periodic[a] ? b.lo[a] : -inf;
+      hi[a] = b.periodic[a] ? b.hi[a] : inf;
+      L[a] = b.periodic[a] ? b.length(a) : 0.0;
+    }
+  }
+  static double one(double x, double lo, double hi, double L) {
+    return select(x >= hi, x - L, select(x < lo, x + L, x));
+  }
+  Vec3 operator()(const Vec3& p) const {
+    return {one(p.x, lo.x, hi.x, L.x), one(p.y, lo.y, hi.y, L.y), one(p.z, lo.z, hi.z, L.z)};
+  }
+};
+
 static_assert(sizeof(Box) == 2 * sizeof(Vec3) + 3 + 5, "Box has hidden padding");
 
 }  // namespace granlab

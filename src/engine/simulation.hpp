@@ -173,12 +173,16 @@ class Simulation {
   // Non-finite state, or moving more than max_step_fraction of its radius in one step
   // (|v| Δt > frac r, or a surface speed |ω| r Δt > frac r).
   bool particle_blown_up(std::size_t i) const {
-    const auto finite = [](const Vec3& a) {
-      return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
-    };
-    const double lim = cfg_.max_step_fraction * P_.radius[i] / cfg_.dt;
-    return !finite(P_.x[i]) || !finite(P_.v[i]) || !finite(P_.w[i]) ||
-           norm2(P_.v[i]) > lim * lim || norm2(P_.w[i]) * P_.radius[i] * P_.radius[i] > lim * lim;
+    return blown_up(P_.x[i], P_.v[i], P_.w[i], P_.radius[i], cfg_.max_step_fraction, cfg_.dt);
+  }
+  // The same test on a particle's values, without branches: position x [m], velocity v [m/s],
+  // spin w [rad/s], radius r [m]; frac = max_step_fraction, Δt [s]. (A comparison with NaN is
+  // false, so a non-finite v or ω fails its speed test; x − x = 0 only for a finite x.)
+  static bool blown_up(const Vec3& x, const Vec3& v, const Vec3& w, double r, double frac,
+                       double dt) {
+    const double lim = frac * r / dt;
+    const bool finite_x = (x.x - x.x == 0.0) & (x.y - x.y == 0.0) & (x.z - x.z == 0.0);
+    return !(finite_x & (norm2(v) <= lim * lim) & (norm2(w) * r * r <= lim * lim));
   }
   void report_overlap_blow_up() const;
   // Contact geometry, each formula written once (simulation.cpp): pair k's separation x_i − x_j

@@ -34,8 +34,9 @@ void Simulation::step_once() {
 // pass (integration::kick_one and drift_one).
 void Simulation::integrate_first_half() {
   const std::size_t n = P_.size();
-  const double h = 0.5 * cfg_.dt, dt = cfg_.dt;
-  const Box box = box_;
+  const double h = 0.5 * cfg_.dt, dt = cfg_.dt, frac = cfg_.max_step_fraction;
+  const PeriodicWrap wrap(box_);
+  const MinimumImage image(box_);
   Vec3* x = P_.x.data();
   Vec3* v = P_.v.data();
   Vec3* w = P_.w.data();
@@ -45,6 +46,7 @@ void Simulation::integrate_first_half() {
   const Vec3* Md = P_.damping_torque.data();
   const double* im = P_.inv_mass.data();
   const double* iI = P_.inv_inertia.data();
+  const double* r = P_.radius.data();
   const std::vector<Vec3>& reference = tracker_.reference();  // positions at the last build
   const Vec3* x_build = reference.data();
   const bool track = reference.size() == n;
@@ -56,9 +58,9 @@ void Simulation::integrate_first_half() {
   for (std::size_t i = 0; i < n; ++i) {
     integration::kick_one(v[i], w[i], damped ? F[i] + Fd[i] : F[i], damped ? M[i] + Md[i] : M[i],
                           im[i], iI[i], h);
-    integration::drift_one(x[i], v[i], dt, box);
-    any |= particle_blown_up(i) ? 1 : 0;
-    if (track) moved2 = std::max(moved2, norm2(box.minimum_image(x[i] - x_build[i])));
+    integration::drift_one(x[i], v[i], dt, wrap);
+    any |= blown_up(x[i], v[i], w[i], r[i], frac, dt) ? 1 : 0;
+    if (track) moved2 = std::max(moved2, norm2(image(x[i] - x_build[i])));
   }
   if (any) check_blow_up_particles();  // finds the worst particle and throws
   // (move_walls' affine following moves the particles again: then update_neighbours measures)

@@ -18,11 +18,9 @@ inline void kick_one(Vec3& v, Vec3& w, const Vec3& force, const Vec3& torque, do
   w += torque * (inv_inertia * h);
 }
 
-// One particle: x += v Δt, wrapped into the box on periodic axes.
-inline void drift_one(Vec3& x, const Vec3& v, double dt, const Box& box) {
-  Vec3 p = x + v * dt;
-  for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
-  x = p;
+// One particle: x += v Δt, wrapped into the box on periodic axes (wrap: PeriodicWrap of the box).
+inline void drift_one(Vec3& x, const Vec3& v, double dt, const PeriodicWrap& wrap) {
+  x = wrap(x + v * dt);
 }
 
 }  // namespace granlab::integration

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "integration/critical_timestep.hpp"
 #include "integration/local_damping.hpp"
@@ -21,7 +24,7 @@ struct Oscillator {
   Box box{{-1, -1, -1}, {1, 1, 1}, {false, false, false}};
   void step(double dt) {
     kick_one(v, w, f, t, 1.0 / m, 1.0 / I, 0.5 * dt);
-    drift_one(x, v, dt, box);
+    drift_one(x, v, dt, PeriodicWrap(box));
     f = Vec3{-k * x.x, 0, 0};
     kick_one(v, w, f, t, 1.0 / m, 1.0 / I, 0.5 * dt);
   }
@@ -52,9 +55,26 @@ TEST(VelocityVerlet, DriftWrapsIntoPeriodicBox) {
   Vec3 x{0.95, 0.5, -0.05};
   const Vec3 v{0.1, 0.0, -0.1};
   const Box box{{0, 0, -0.1}, {1, 1, 0.1}, {true, false, true}};
-  drift_one(x, v, 1.0, box);
+  drift_one(x, v, 1.0, PeriodicWrap(box));
   EXPECT_NEAR(x.x, 0.05, 1e-15);
   EXPECT_NEAR(x.z, 0.05, 1e-15);  // −0.15 wrapped by the 0.2 period
+}
+
+// The drift's branch-free wrap gives Box::wrap's bits, on every axis kind and at the bounds.
+TEST(VelocityVerlet, PeriodicWrapIsBoxWrap) {
+  const Box box{{-0.3, 0, 0.1}, {0.7, 2e-3, 0.5}, {true, false, true}};
+  const PeriodicWrap wrap(box);
+  std::vector<double> xs = {-0.3, 0.7, 0.1, 0.5, 0.0, 2e-3, std::nextafter(0.7, 0.0),
+                            std::nextafter(-0.3, -1.0), -0.8, 1.1, 0.2999999999999999};
+  for (int q = 0; q < 2000; ++q) xs.push_back(-1.0 + 2.5 * ((q * 7919) % 2000) / 2000.0);
+  for (double a : xs)
+    for (double b : xs) {
+      const Vec3 p{a, b, a + 0.4 * b};
+      const Vec3 got = wrap(p);
+      for (int k = 0; k < 3; ++k)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(got[k]), std::bit_cast<std::uint64_t>(box.wrap(k, p[k])))
+            << "axis " << k << " at " << p[k];
+    }
 }
 
 TEST(LocalDamping, OpposesVelocityWithAlphaTimesForcePerComponent) {
