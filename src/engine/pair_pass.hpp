@@ -145,7 +145,7 @@ struct PairPass {
 // first, so whole packs of them touch), the remainder one by one. Returns whether an overlap
 // exceeded the blow-up limit.
 template <int W, bool Ledger, bool Dashpots>
-bool pair_range(const PairPass<W, Ledger, Dashpots>& pass, std::size_t begin, std::size_t end) {
+bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std::size_t end) {
   bool bad = false;
   std::size_t k = begin;
   if constexpr (W > 1)
