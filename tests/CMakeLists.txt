@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Off: test executables are built without the program (scripts/test-sanitizers.sh --ci builds
+# only those whose tests do not run it).
+option(GRANLAB_TEST_PROGRAM "Test executables depend on the granlab program (their tests may run it)" ON)
 
 # granlab_test(MODULE LIBS ...): one test executable per module from tests/MODULE/*.cpp.
 function(granlab_test MODULE)
@@ -12,7 +15,9 @@ function(granlab_test MODULE)
   target_include_directories(test_${MODULE} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${MODULE} PRIVATE
     GRANLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRANLAB_BINARY="$<TARGET_FILE:granlab>")
-  add_dependencies(test_${MODULE} granlab)
+  if(GRANLAB_TEST_PROGRAM)
+    add_dependencies(test_${MODULE} granlab)
+  endif()
   gtest_discover_tests(test_${MODULE} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${MODULE})
 endfunction()
 
