@@ -4,11 +4,12 @@
 # and run. Any report fails the run. (-Werror is off here: GCC 12 gives false
 # maybe-uninitialized warnings inside the standard library under the sanitizers; the warnings
 # are checked by the main build.) Usage: scripts/test-sanitizers.sh [--ci] [ctest args]
-#   --ci: the reduced set that .ci/run runs after the main suite (docs/hardening.md): the
-#   program and the test executables of the input readers and what they stand on — core,
-#   contact, io, probe, engine (checkpoints), lab (the config), cli (bad input) and fuzz (every
-#   seed and regression input of the fuzz targets) — built and run, the slow end-to-end tests
-#   of those executables left to the full configuration.
+#   --ci: the reduced set that .ci/run runs after the main suite, within CI's time
+#   (docs/hardening.md): the libraries under the input readers (not cli, analysis, theory) and
+#   the test executables whose tests do not run the program — core, io, engine (checkpoints),
+#   lab (the config) and fuzz (every seed and regression input of the fuzz targets, through
+#   all the readers) — built and run, without the engine's long determinism tests and the
+#   figure scripts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ci=0
@@ -17,11 +18,11 @@ bash scripts/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags -Wno-maybe-uninitialized" \
-  -DGRANLAB_WERROR=OFF \
+  -DGRANLAB_WERROR=OFF -DGRANLAB_TEST_PROGRAM=$([ "$ci" -eq 1 ] && echo OFF || echo ON) \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > build-asan.configure.log 2>&1 || {
   cat build-asan.configure.log; exit 1; }
-ci_modules=(core contact io probe engine lab cli fuzz)
-ci_slow='^(Interrupt|RunFigures)\.'   # end to end through python or signals: full configuration only
+ci_modules=(core io engine lab fuzz)
+ci_slow='^(Determinism|RunFigures)\.'   # minutes under ASan / the python figure scripts
 if [ "$ci" -eq 1 ]; then
   cmake --build build-asan -j"$jobs" --target "${ci_modules[@]/#/test_}"
 else
