@@ -6,8 +6,9 @@
 # are checked by the main build.) Usage: scripts/test-sanitizers.sh [--ci] [ctest args]
 #   --ci: the reduced set that .ci/run runs after the main suite, within CI's time
 #   (docs/hardening.md): the libraries under the input readers (not cli, analysis, theory) and
-#   the test executables whose tests do not run the program — core, io, the engine's
-#   neighbour, walls, integration and engine (checkpoints), lab (the config) and fuzz (every
+#   the test executables whose tests do not run the program — core, the contact law, io, the
+#   engine's neighbour, walls, integration and engine (checkpoints, the pair pass), lab (the
+#   config) and fuzz (every
 #   seed and regression input of the fuzz targets, through all the readers) — built and run,
 #   without the engine's long determinism tests and the figure scripts.
 set -euo pipefail
@@ -21,7 +22,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags -Wno-
   -DGRANLAB_WERROR=OFF -DGRANLAB_TEST_PROGRAM=$([ "$ci" -eq 1 ] && echo OFF || echo ON) \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > build-asan.configure.log 2>&1 || {
   cat build-asan.configure.log; exit 1; }
-ci_modules=(core io neighbour walls integration engine lab fuzz)
+ci_modules=(core contact io neighbour walls integration engine lab fuzz)
 ci_slow='^(Determinism|RunFigures)\.'   # minutes under ASan / the python figure scripts
 if [ "$ci" -eq 1 ]; then
   cmake --build build-asan -j"$jobs" --target "${ci_modules[@]/#/test_}"
