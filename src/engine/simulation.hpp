@@ -228,6 +228,14 @@ class Simulation {
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of evaluate_pairs
   FireState fire_;
   int affine_axis_ = -1;
+  // This step's affine following (move_walls → integrate_first_half): on `axis`,
+  // x ← lo1 + (x − lo0) · scale, when the walls of that axis moved (on).
+  struct AffineMap {
+    bool on = false;
+    int axis = 0;
+    double lo0 = 0.0, lo1 = 0.0, scale = 1.0;  // [m], [m], [-]
+  };
+  AffineMap affine_step_;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
   std::shared_ptr<PhaseTimes> phase_times_;   // when timing the phases (not saved)
   std::function<void(const std::string&)> warn_;

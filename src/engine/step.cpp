@@ -14,10 +14,12 @@ namespace granlab::engine {
 void Simulation::step_once() {
   ++step_;
   PhaseClock clock(phase_times_.get());  // per-phase wall time, when asked for (phase_times.hpp)
-  integrate_first_half();   // v += a Δt/2, x += v Δt (forces of the previous step)
-  clock.lap(&PhaseTimes::integrate);
-  move_walls();             // wall velocities (fixed / prescribed / servo), positions, box
+  move_walls();             // wall velocities (fixed / prescribed / servo), positions, box — from
+                            // the walls' forces of the previous step: no particle is read
   clock.lap(&PhaseTimes::walls);
+  integrate_first_half();   // v += a Δt/2, x += v Δt (forces of the previous step), then the
+                            // affine following of the walls' move
+  clock.lap(&PhaseTimes::integrate);
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
   clock.lap(&PhaseTimes::neighbours);
   evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
@@ -29,9 +31,10 @@ void Simulation::step_once() {
   clock.lap(&PhaseTimes::book_keeping);
 }
 
-// v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), the blow-up test and the
-// largest displacement since the last neighbour build (for update_neighbours), in one parallel
-// pass (integration::kick_one and drift_one).
+// v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), the blow-up test, the
+// affine following of this step's wall move (move_walls) and the largest displacement since
+// the last neighbour build (for update_neighbours), in one parallel pass
+// (integration::kick_one and drift_one).
 void Simulation::integrate_first_half() {
   const std::size_t n = P_.size();
   const double h = 0.5 * cfg_.dt, dt = cfg_.dt, frac = cfg_.max_step_fraction;
@@ -53,6 +56,7 @@ void Simulation::integrate_first_half() {
   int any = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]: a max, so the same at any thread count
   const bool damped = !damping_zero_;  // else F_d = M_d = 0 exactly: not read (same bits)
+  const AffineMap map = affine_step_;
 #pragma omp parallel for schedule(static) reduction(| : any) reduction(max : moved2) \
     if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
@@ -60,10 +64,10 @@ void Simulation::integrate_first_half() {
                           im[i], iI[i], h);
     integration::drift_one(x[i], v[i], dt, wrap);
     any |= blown_up(x[i], v[i], w[i], r[i], frac, dt) ? 1 : 0;
+    if (map.on) x[i][map.axis] = map.lo1 + (x[i][map.axis] - map.lo0) * map.scale;
     if (track) moved2 = std::max(moved2, norm2(image(x[i] - x_build[i])));
   }
   if (any) check_blow_up_particles();  // finds the worst particle and throws
-  // (move_walls' affine following moves the particles again: then update_neighbours measures)
   moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
 }
 
@@ -188,16 +192,12 @@ void Simulation::move_walls() {
     wall.position += wall_step_du_[w];
   }
   update_box_from_walls();
-  if (aff >= 0) {  // affine following (set_affine_axis)
+  // Affine following (set_affine_axis): applied to the particles after their drift, in the
+  // integration pass.
+  affine_step_ = AffineMap{};
+  if (aff >= 0) {
     const double lo1 = walls_[2 * aff].position, hi1 = walls_[2 * aff + 1].position;
-    if (lo1 != lo0 || hi1 != hi0) {
-      const double scale = (hi1 - lo1) / (hi0 - lo0);
-      Vec3* x = P_.x.data();
-      const std::size_t n = P_.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-      for (std::size_t i = 0; i < n; ++i) x[i][aff] = lo1 + (x[i][aff] - lo0) * scale;
-      moved_since_build_ = -1.0;  // measured again by update_neighbours
-    }
+    if (lo1 != lo0 || hi1 != hi0) affine_step_ = {true, aff, lo0, lo1, (hi1 - lo1) / (hi0 - lo0)};
   }
 }
 
