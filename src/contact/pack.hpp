@@ -1,7 +1,8 @@
 #pragma once
 // The contact law's structs for W contacts at once (core/pack.hpp): loading lanes from W
-// entries of a contact table and taking lane l back out. With these, the engine's force loop
-// runs the one law of law.hpp on packs of W touching contacts.
+// entries of arrays of whole structs and taking lane l back out (the law's pack tests use
+// them; the engine's pair table keeps its per-step values in blocks of W instead and loads
+// them whole: engine/lane_columns.hpp).
 
 #include <cstdint>
 

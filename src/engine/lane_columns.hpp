@@ -25,7 +25,6 @@ class LaneColumns {
   using One = typename Values::template Of<double>;
   // (W = 1: the entries one by one; there is no pack of one lane)
   using Packed = typename Values::template Of<std::conditional_t<(W > 1), Pack<W>, double>>;
-  static constexpr int width = W;
 
   // n entries, all values zero.
   void assign(std::size_t n) {
@@ -51,11 +50,7 @@ class LaneColumns {
     Values::each(x, [&](Pack<W>& v) { v = granlab::load<W>(row(k, f++)); });
     return x;
   }
-  [[gnu::always_inline]] void store(std::size_t k, const Packed& x) {
-    int f = 0;
-    Values::each(x, [&](const Pack<W>& v) { granlab::store<W>(row(k, f++), v); });
-  }
-  // As store, for the lanes of `on` only: the others keep their values.
+  // Stores entries k .. k + W − 1 for the lanes of `on` only: the others keep their values.
   [[gnu::always_inline]] void store_where(std::size_t k, const Packed& x, const Mask<W>& on) {
     int f = 0;
     Values::each(x, [&](const Pack<W>& v) {

@@ -142,8 +142,15 @@ class Simulation {
 
   // The step phases (step.cpp).
   void step_once();
-  void integrate_first_half();
-  void move_walls();
+  // This step's affine following of the walls (set_affine_axis): on `axis`,
+  // x ← lo1 + (x − lo0) · scale, when the walls of that axis moved (on).
+  struct AffineMap {
+    bool on = false;
+    int axis = 0;
+    double lo0 = 0.0, lo1 = 0.0, scale = 1.0;  // [m], [m], [-]
+  };
+  AffineMap move_walls();  // the walls' move, and the particles' affine following of it
+  void integrate_first_half(AffineMap map);
   void update_neighbours();
   void evaluate_contacts(double dt_eval);
   void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const;  // step.cpp
@@ -228,14 +235,6 @@ class Simulation {
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of evaluate_pairs
   FireState fire_;
   int affine_axis_ = -1;
-  // This step's affine following (move_walls → integrate_first_half): on `axis`,
-  // x ← lo1 + (x − lo0) · scale, when the walls of that axis moved (on).
-  struct AffineMap {
-    bool on = false;
-    int axis = 0;
-    double lo0 = 0.0, lo1 = 0.0, scale = 1.0;  // [m], [m], [-]
-  };
-  AffineMap affine_step_;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
   std::shared_ptr<PhaseTimes> phase_times_;   // when timing the phases (not saved)
   std::function<void(const std::string&)> warn_;

@@ -14,11 +14,12 @@ namespace granlab::engine {
 void Simulation::step_once() {
   ++step_;
   PhaseClock clock(phase_times_.get());  // per-phase wall time, when asked for (phase_times.hpp)
-  move_walls();             // wall velocities (fixed / prescribed / servo), positions, box — from
-                            // the walls' forces of the previous step: no particle is read
+  // wall velocities (fixed / prescribed / servo), positions, box — from the walls' forces of
+  // the previous step: no particle is read
+  const AffineMap follow = move_walls();
   clock.lap(&PhaseTimes::walls);
-  integrate_first_half();   // v += a Δt/2, x += v Δt (forces of the previous step), then the
-                            // affine following of the walls' move
+  integrate_first_half(follow);  // v += a Δt/2, x += v Δt (forces of the previous step), then
+                                 // the affine following of the walls' move
   clock.lap(&PhaseTimes::integrate);
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
   clock.lap(&PhaseTimes::neighbours);
@@ -35,7 +36,7 @@ void Simulation::step_once() {
 // affine following of this step's wall move (move_walls) and the largest displacement since
 // the last neighbour build (for update_neighbours), in one parallel pass
 // (integration::kick_one and drift_one).
-void Simulation::integrate_first_half() {
+void Simulation::integrate_first_half(const AffineMap map) {
   const std::size_t n = P_.size();
   const double h = 0.5 * cfg_.dt, dt = cfg_.dt, frac = cfg_.max_step_fraction;
   const PeriodicWrap wrap(box_);
@@ -56,7 +57,6 @@ void Simulation::integrate_first_half() {
   int any = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]: a max, so the same at any thread count
   const bool damped = !damping_zero_;  // else F_d = M_d = 0 exactly: not read (same bits)
-  const AffineMap map = affine_step_;
 #pragma omp parallel for schedule(static) reduction(| : any) reduction(max : moved2) \
     if (n >= parallel_min_items())
   for (std::size_t i = 0; i < n; ++i) {
@@ -177,7 +177,7 @@ void Simulation::gather_damp_kick(bool kick) {
   }
 }
 
-void Simulation::move_walls() {
+Simulation::AffineMap Simulation::move_walls() {
   const int aff = affine_axis_;
   const double lo0 = aff >= 0 ? walls_[2 * aff].position : 0.0;
   const double hi0 = aff >= 0 ? walls_[2 * aff + 1].position : 0.0;
@@ -194,11 +194,11 @@ void Simulation::move_walls() {
   update_box_from_walls();
   // Affine following (set_affine_axis): applied to the particles after their drift, in the
   // integration pass.
-  affine_step_ = AffineMap{};
   if (aff >= 0) {
     const double lo1 = walls_[2 * aff].position, hi1 = walls_[2 * aff + 1].position;
-    if (lo1 != lo0 || hi1 != hi0) affine_step_ = {true, aff, lo0, lo1, (hi1 - lo1) / (hi0 - lo0)};
+    if (lo1 != lo0 || hi1 != hi0) return {true, aff, lo0, lo1, (hi1 - lo1) / (hi0 - lo0)};
   }
+  return {};
 }
 
 void Simulation::update_neighbours() {
