@@ -63,7 +63,7 @@ void run_lab_bench(const BenchOptions& o) {
                                   ? lab::default_lab_config()
                                   : lab::read_lab_config_file(o.lab_config);
   if (o.lab_config.empty()) cfg.shear.strain_rate = 1.667e-4;  // the examples' 10x rate
-  prefer_passive_waiting(o.threads);
+  prefer_short_spin(o.threads);
   omp_set_num_threads(o.threads);
   const runs::LabBenchResult r = runs::lab_benchmark(cfg, o.lab_state, o.steps);
   const engine::PhaseTimes& t = r.phases;
@@ -80,11 +80,15 @@ void run_lab_bench(const BenchOptions& o) {
       static_cast<long long>(r.neighbour_builds), r.threads, share(t.integrate), share(t.walls),
       share(t.neighbours), share(t.contacts), share(t.forces), share(t.book_keeping), share(rows));
   std::fflush(stdout);
+  std::fprintf(stderr, "granlab bench --lab: %lld of the %lld steps with %d thread(s), %lld with 1 "
+               "(the thread governor, docs/lab.md \"Threads\")\n",
+               static_cast<long long>(r.steps - r.steps_with_one), static_cast<long long>(r.steps),
+               r.threads, static_cast<long long>(r.steps_with_one));
 }
 
 void run_bench(const BenchOptions& o) {
   if (!o.lab_state.empty()) return run_lab_bench(o);
-  prefer_passive_waiting(o.threads);
+  prefer_short_spin(o.threads);
   omp_set_num_threads(o.threads);
   const io::Packing pk = io::read_packing(o.packing);
   constexpr double rho = 2.655e13;  // kg/m³ (2650 scaled by 1e10)
@@ -104,6 +108,8 @@ void run_bench(const BenchOptions& o) {
   const std::size_t contacts_start = sim.contact_count();
   const std::int64_t builds_start = sim.neighbour_builds();
 
+  // As in a run: each stretch with one thread or all, whichever is faster now (the same bits).
+  sim.set_thread_governor(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   sim.step(o.steps);
   const auto t1 = std::chrono::steady_clock::now();
@@ -124,9 +130,13 @@ void run_bench(const BenchOptions& o) {
   std::fflush(stdout);
   const double per_contact = loop_s / static_cast<double>(o.steps) /
                              static_cast<double>(std::max<std::size_t>(1, contacts_start)) * 1e9;
-  std::fprintf(stderr, "granlab bench: %.3g particle-steps/s, %.1f ns per contact per step, %d thread(s)\n",
+  const engine::ThreadGovernor* g = sim.thread_governor();
+  const long long with_one = g ? g->steps_with_one() : o.steps;
+  std::fprintf(stderr,
+               "granlab bench: %.3g particle-steps/s, %.1f ns per contact per step, %d thread(s) "
+               "(%lld of the steps with 1)\n",
                static_cast<double>(p.size()) * static_cast<double>(o.steps) / loop_s, per_contact,
-               o.threads);
+               o.threads, with_one);
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ void add_run_command(CLI::App& app, int& status) {
     opt.progress = !a->quiet;
     const long threads = a->threads > 0 ? a->threads : cfg.engine.threads;
     if (threads > 0) omp_set_num_threads(static_cast<int>(threads));
-    prefer_passive_waiting(omp_get_max_threads());
+    prefer_short_spin(omp_get_max_threads());
     std::fprintf(stderr, "granlab run: %s -> %s (%d threads)\n", cfg.title.c_str(),
                  opt.out_dir.c_str(), omp_get_max_threads());
     runs::run_lab(cfg, opt);

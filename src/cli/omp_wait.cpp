@@ -11,8 +11,10 @@
 
 namespace granlab::cli {
 
-void prefer_passive_waiting(int threads) {
-  if (threads < 2 || std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+void prefer_short_spin(int threads) {
+  if (threads < 2 || std::getenv("OMP_WAIT_POLICY") != nullptr ||
+      std::getenv("GOMP_SPINCOUNT") != nullptr)
+    return;
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
   const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::vector<std::string> args;
@@ -26,7 +28,7 @@ void prefer_passive_waiting(int threads) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  if (setenv("GOMP_SPINCOUNT", kSpinCount, 1) != 0) return;
   std::fflush(nullptr);
   execv("/proc/self/exe", argv.data());  // returns only on failure: then run as we are
 }

@@ -87,14 +87,15 @@ void Simulation::step(std::int64_t n) {
     for (std::int64_t s = 0; s < n; ++s) step_once();
     return;
   }
-  // Thread-count governor (thread_governor.hpp): the same bits at any count.
-  while (n > 0) {
-    const ThreadGovernor::Chunk c = governor_->next(n);
-    omp_set_num_threads(c.threads);
+  // Thread-count governor (thread_governor.hpp): the same bits at any count. It is told the
+  // wall time of every step.
+  int current = 0;
+  for (std::int64_t s = 0; s < n; ++s) {
+    const int t = governor_->threads();
+    if (t != current) omp_set_num_threads(current = t);
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::int64_t s = 0; s < c.steps; ++s) step_once();
-    governor_->done(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    n -= c.steps;
+    step_once();
+    governor_->record(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   omp_set_num_threads(governor_->max_threads());
 }

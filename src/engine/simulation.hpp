@@ -51,6 +51,7 @@ class Simulation {
   // max_threads was faster in the last short timed trial (thread_governor.hpp); ≤ 1: off (the
   // steps run with the caller's OpenMP setting). Results do not depend on it.
   void set_thread_governor(int max_threads);
+  const ThreadGovernor* thread_governor() const { return governor_.get(); }  // null when off
   // Time each phase of the step from now on (true; the sums restart) or stop timing (false).
   void set_phase_timing(bool on) { phase_times_ = on ? std::make_shared<PhaseTimes>() : nullptr; }
   PhaseTimes phase_times() const { return phase_times_ ? *phase_times_ : PhaseTimes{}; }

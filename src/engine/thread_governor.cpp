@@ -4,33 +4,69 @@
 
 namespace granlab::engine {
 
-ThreadGovernor::Chunk ThreadGovernor::next(std::int64_t wanted) const {
-  Chunk c;
-  if (max_ == 1) return Chunk{1, wanted};
-  const std::int64_t left = left_ > 0 ? left_ : (phase_ == Phase::run ? period_ : trial_);
-  c.steps = std::min(wanted, left);
-  c.threads = phase_ == Phase::trial_one ? 1 : phase_ == Phase::trial_all ? max_ : chosen_;
-  return c;
+namespace {
+double median(std::vector<double> t) {
+  const std::size_t h = t.size() / 2;
+  std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(h), t.end());
+  return t[h];
+}
+}  // namespace
+
+ThreadGovernor::ThreadGovernor(int max_threads, Settings s)
+    : max_(max_threads < 1 ? 1 : max_threads), s_(s) {
+  s_.trial_steps = std::max(1, s_.trial_steps);
+  s_.watch_steps = std::max(1, s_.watch_steps);
+  times_.reserve(static_cast<std::size_t>(std::max(s_.trial_steps, s_.watch_steps)));
 }
 
-void ThreadGovernor::done(const Chunk& c, double seconds) {
-  if (max_ == 1) return;
-  if (left_ == 0) left_ = phase_ == Phase::run ? period_ : trial_;
-  left_ -= c.steps;
-  time_ += seconds;
-  if (left_ > 0) return;
-  // the phase is complete
-  if (phase_ == Phase::trial_all) {
-    per_step_all_ = time_ / static_cast<double>(trial_);
-    phase_ = Phase::trial_one;
-  } else if (phase_ == Phase::trial_one) {
-    per_step_one_ = time_ / static_cast<double>(trial_);
-    chosen_ = per_step_one_ <= per_step_all_ ? 1 : max_;
-    phase_ = Phase::run;
-  } else {
-    phase_ = Phase::trial_all;
+int ThreadGovernor::threads() const {
+  if (max_ == 1) return 1;
+  switch (phase_) {
+    case Phase::trial_all: return max_;
+    case Phase::trial_one: return 1;
+    case Phase::run: return chosen_;
   }
-  time_ = 0.0;
+  return max_;
+}
+
+void ThreadGovernor::start(Phase p) {
+  phase_ = p;
+  times_.clear();
+  if (p == Phase::run) run_left_ = s_.period_steps;
+}
+
+void ThreadGovernor::record(double seconds) {
+  (threads() == 1 ? steps_one_ : steps_all_) += 1;
+  if (max_ == 1) return;
+  times_.push_back(seconds);
+  switch (phase_) {
+    case Phase::trial_all:
+      if (static_cast<int>(times_.size()) < s_.trial_steps) return;
+      median_all_ = median(times_);
+      start(Phase::trial_one);
+      return;
+    case Phase::trial_one:
+      if (static_cast<int>(times_.size()) < s_.trial_steps) return;
+      median_one_ = median(times_);
+      chosen_ = median_one_ <= median_all_ ? 1 : max_;
+      start(Phase::run);
+      return;
+    case Phase::run: {
+      --run_left_;
+      if (static_cast<int>(times_.size()) >= s_.watch_steps) {
+        const double chosen_median = chosen_ == 1 ? median_one_ : median_all_;
+        const bool slowed = median(times_) > s_.slower_factor * chosen_median;
+        times_.clear();
+        if (slowed) {
+          ++early_;
+          start(Phase::trial_all);
+          return;
+        }
+      }
+      if (run_left_ <= 0) start(Phase::trial_all);
+      return;
+    }
+  }
 }
 
 }  // namespace granlab::engine

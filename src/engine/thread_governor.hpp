@@ -1,42 +1,53 @@
 #pragma once
 // Threads that never make a run slower. Every result of the engine has the same bits at any
 // thread count, so the count can change between any two steps. The governor times short
-// trials, one thread against all of them, and runs each stretch between trials with the
-// faster: on an idle machine that is all threads, on one shared with other busy processes
-// (where a thread waiting at a barrier may wait a whole scheduler slice) often one.
+// trials, all threads against one, and runs each stretch between trials with the faster: on
+// an idle machine that is all threads, on one shared with other busy processes (where a
+// thread waiting at a barrier may lose a whole scheduler slice) often one. It is told each
+// step's wall time, and judges by medians, so a slow step of its own (a neighbour rebuild, a
+// checkpoint) does not decide; and while it runs a stretch it watches the steps, and trials
+// again at once when they have become much slower than the trial that chose the count (other
+// work has come to the machine).
 
 #include <cstdint>
+#include <vector>
 
 namespace granlab::engine {
 
 class ThreadGovernor {
  public:
-  // max_threads: the most threads to use (≥ 1); trial_steps: steps timed per candidate;
-  // period_steps: steps between the ends of two trials.
-  ThreadGovernor(int max_threads, std::int64_t trial_steps = 40, std::int64_t period_steps = 4000)
-      : max_(max_threads < 1 ? 1 : max_threads), trial_(trial_steps), period_(period_steps) {}
-
-  // The thread count for the next chunk of steps, and how many steps that chunk may have
-  // (at most `wanted`). Call done() after running it.
-  struct Chunk {
-    int threads = 1;
-    std::int64_t steps = 0;
+  struct Settings {
+    int trial_steps = 40;         // steps timed per candidate count
+    int period_steps = 4000;      // steps of a stretch between two trials
+    int watch_steps = 100;        // steps per window watched during a stretch
+    double slower_factor = 1.5;   // a window this much slower (median) than the trial: trial again
   };
-  Chunk next(std::int64_t wanted) const;
-  void done(const Chunk& c, double seconds);
+  // max_threads: the most threads to use (≥ 1).
+  explicit ThreadGovernor(int max_threads) : ThreadGovernor(max_threads, Settings{}) {}
+  ThreadGovernor(int max_threads, Settings s);
 
-  int chosen() const { return chosen_; }
+  // The thread count for the next step; then record() that step's wall time [s].
+  int threads() const;
+  void record(double seconds);
+
+  int chosen() const { return chosen_; }  // 0 until the first trials are complete
   int max_threads() const { return max_; }
+  std::int64_t steps_with_one() const { return steps_one_; }  // steps recorded at each count
+  std::int64_t steps_with_all() const { return steps_all_; }
+  int early_trials() const { return early_; }  // trials started by the watch
 
  private:
-  enum class Phase { trial_one, trial_all, run };
+  enum class Phase { trial_all, trial_one, run };
+  void start(Phase p);
   int max_;
-  std::int64_t trial_, period_;
+  Settings s_;
   Phase phase_ = Phase::trial_all;
-  std::int64_t left_ = 0;       // steps left in the current phase (0: phase not started)
-  double time_ = 0.0;           // seconds of the current trial so far
-  double per_step_one_ = 0.0, per_step_all_ = 0.0;
-  int chosen_ = 0;              // 0 until the first trials have been timed
+  std::int64_t run_left_ = 0;   // steps left in the stretch
+  std::vector<double> times_;   // the current trial's or watch window's step times [s]
+  double median_all_ = 0.0, median_one_ = 0.0;  // per step, of the last trials [s]
+  int chosen_ = 0;
+  std::int64_t steps_one_ = 0, steps_all_ = 0;
+  int early_ = 0;
 };
 
 }  // namespace granlab::engine

@@ -32,11 +32,14 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   r.threads = omp_get_max_threads();
   const double contacts0 = static_cast<double>(sim.contact_count());
   const std::int64_t builds0 = sim.neighbour_builds(), step0 = sim.step_count();
+  const engine::ThreadGovernor* governor = sim.thread_governor();
+  const std::int64_t one0 = governor ? governor->steps_with_one() : 0;
   sim.set_phase_timing(true);
   const auto t0 = std::chrono::steady_clock::now();
   shear_stage(run);
   r.loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.steps = sim.step_count() - step0;
+  r.steps_with_one = governor ? governor->steps_with_one() - one0 : r.steps;
   r.mean_contacts = 0.5 * (contacts0 + static_cast<double>(sim.contact_count()));
   r.neighbour_builds = sim.neighbour_builds() - builds0;
   r.candidate_pairs = static_cast<double>(sim.candidate_pairs());

@@ -19,7 +19,9 @@ struct LabBenchResult {
   double candidate_pairs = 0.0;     // pairs in the neighbour table (within the skin) at the end
   std::int64_t neighbour_builds = 0;
   engine::PhaseTimes phases;        // [s] per phase of the step
-  int threads = 1;
+  int threads = 1;                  // the most threads
+  std::int64_t steps_with_one = 0;  // of the stretch's steps, run with one thread by the
+                                    // thread governor (engine/thread_governor.hpp)
 };
 
 // Shears `state` (an isotropic.state) for `steps` steps with the test of `cfg` (its shear

@@ -10,50 +10,82 @@
 namespace granlab::engine {
 namespace {
 
-// Runs `steps` through the governor with a fake clock: seconds per step for 1 and for all
-// threads. Returns the steps run with each count.
+// Runs `steps` through the governor with a fake clock: the wall time of a step with one
+// thread and with all of them [s]. Returns the steps run with each count.
 std::pair<std::int64_t, std::int64_t> drive(ThreadGovernor& g, std::int64_t steps, double t_one,
                                             double t_all) {
   std::int64_t one = 0, all = 0;
-  while (steps > 0) {
-    const auto c = g.next(steps);
-    EXPECT_GT(c.steps, 0);
-    (c.threads == 1 ? one : all) += c.steps;
-    g.done(c, static_cast<double>(c.steps) * (c.threads == 1 ? t_one : t_all));
-    steps -= c.steps;
+  for (std::int64_t s = 0; s < steps; ++s) {
+    const int t = g.threads();
+    (t == 1 ? one : all) += 1;
+    g.record(t == 1 ? t_one : t_all);
   }
   return {one, all};
 }
 
 TEST(ThreadGovernor, RunsTheStretchWithTheFasterCount) {
-  ThreadGovernor idle(2, 40, 4000);
+  ThreadGovernor idle(2);  // trials of 40 steps, stretches of 4000
   const auto [one, all] = drive(idle, 4080, 1.0, 0.55);  // two threads faster: idle machine
   EXPECT_EQ(idle.chosen(), 2);
   EXPECT_EQ(one, 40);  // only the trial of one thread
   EXPECT_EQ(all, 4040);
+  EXPECT_EQ(idle.steps_with_one(), 40);
+  EXPECT_EQ(idle.steps_with_all(), 4040);
 
-  ThreadGovernor loaded(2, 40, 4000);
+  ThreadGovernor loaded(2);
   const auto [one2, all2] = drive(loaded, 4080, 1.0, 3.0);  // shared machine: one is faster
   EXPECT_EQ(loaded.chosen(), 1);
   EXPECT_EQ(all2, 40);  // only the trial of two
   EXPECT_EQ(one2, 4040);
+  EXPECT_EQ(loaded.early_trials(), 0);
 }
 
 TEST(ThreadGovernor, TrialsAgainAfterEachPeriodAndFollowsAChange) {
-  ThreadGovernor g(2, 40, 4000);
+  ThreadGovernor g(2);
   drive(g, 4080, 1.0, 3.0);
   EXPECT_EQ(g.chosen(), 1);
-  drive(g, 4080, 1.0, 0.5);  // the other load has gone
+  drive(g, 4080, 1.0, 0.5);  // the other load has gone: found at the next trial
   EXPECT_EQ(g.chosen(), 2);
-  // chunks never exceed what is asked
-  EXPECT_EQ(g.next(7).steps, 7);
+  EXPECT_EQ(g.early_trials(), 0);
+}
+
+TEST(ThreadGovernor, ASlowStepInATrialDoesNotDecide) {
+  // A neighbour rebuild (here 30 steps' worth) in the trial of all threads: the median of the
+  // trial's steps is that of the ordinary ones, and all threads stay the faster.
+  ThreadGovernor g(2);
+  for (int s = 0; s < 40; ++s) {
+    ASSERT_EQ(g.threads(), 2);
+    g.record(s == 7 ? 30.0 : 0.6);
+  }
+  drive(g, 40, 1.0, 0.6);
+  EXPECT_EQ(g.chosen(), 2);
+}
+
+TEST(ThreadGovernor, TrialsAtOnceWhenTheStretchSlowsDown) {
+  ThreadGovernor g(2);
+  drive(g, 80, 1.0, 0.5);
+  ASSERT_EQ(g.chosen(), 2);
+  // Another process takes a core: all threads now take 3 s a step. Within a watch window
+  // (100 steps) the governor trials again, and runs the rest of the stretch with one thread.
+  const auto [one, all] = drive(g, 1000, 1.0, 3.0);
+  EXPECT_EQ(g.chosen(), 1);
+  EXPECT_EQ(g.early_trials(), 1);
+  EXPECT_LE(all, 100 + 40);
+  EXPECT_GE(one, 1000 - 140);
+  // Steps slower by less than the factor (1.5) are no reason to trial again.
+  ThreadGovernor h(2);
+  drive(h, 80, 1.0, 0.5);
+  drive(h, 1000, 1.0, 0.7);
+  EXPECT_EQ(h.early_trials(), 0);
+  EXPECT_EQ(h.chosen(), 2);
 }
 
 TEST(ThreadGovernor, OneThreadAtMostIsNeverSplit) {
   ThreadGovernor g(1);
-  const auto c = g.next(12345);
-  EXPECT_EQ(c.threads, 1);
-  EXPECT_EQ(c.steps, 12345);
+  EXPECT_EQ(g.threads(), 1);
+  drive(g, 12345, 1.0, 0.1);
+  EXPECT_EQ(g.threads(), 1);
+  EXPECT_EQ(g.steps_with_one(), 12345);
 }
 
 TEST(ThreadGovernor, TheEngineGivesTheSameBitsWithItOn) {
