@@ -74,8 +74,12 @@ void Simulation::evaluate_walls(double dt_eval) {
     point[q][a] = walls_[q].position;
     velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
   }
+  // A wall contact is a whole evaluation of the one-contact law (about 0.1 µs), so a few
+  // hundred of them are worth sharing (a lab sample of 10,000 spheres has about 3000).
+  constexpr std::size_t kShareFrom = 512;
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= parallel_min_items())
+#pragma omp parallel for schedule(static) reduction(| : bad) \
+    if (n >= std::min(kShareFrom, parallel_min_items()))
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = t.p[k];
     const int q = t.wall[k];
