@@ -88,6 +88,21 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
     inc_mid[p] = mid;
     for (auto e = first; e != last; ++e) *e >>= 1;  // keep the pair index only
   }
+  act.assign(inc.size(), 0);
+  act_mid.assign(np, 0);
+  act_end.assign(np, 0);
+  stale.assign(np, 1);
+}
+
+void PairTable::refresh_touching(std::size_t p) {
+  std::uint32_t o = inc_start[p];
+  for (std::uint32_t e = inc_start[p]; e < inc_mid[p]; ++e)
+    if (active[inc[e]]) act[o++] = inc[e];
+  act_mid[p] = o;
+  for (std::uint32_t e = inc_mid[p]; e < inc_start[p + 1]; ++e)
+    if (active[inc[e]]) act[o++] = inc[e];
+  act_end[p] = o;
+  stale[p] = 0;
 }
 
 std::vector<ContactRecord> WallContactTable::records(std::span<const ParticleId> ids) const {

@@ -138,9 +138,17 @@ class PairTable {
   void set_out(std::size_t k, const ContactForces& o) { columns.out.set(k, o); }
   // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
   // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs
-  // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]). A pair
-  // that is not touching has out_of(k) = 0, so the per-particle sums need no test.
+  // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]).
   std::vector<std::uint32_t> inc_start, inc_mid, inc;
+  // The same lists with only the touching pairs, in the same places: act[inc_start[p] ..
+  // act_mid[p]) where p is j, act[act_mid[p] .. act_end[p]) where p is i. The per-particle sums
+  // read these: a pair not touching has out_of(k) = 0 exactly, so leaving it out gives the
+  // same bits, and it is a third of the candidates. When a pair opens or closes, the pair
+  // pass marks both its particles `stale`; refresh_touching(p) filters p's lists again
+  // (each particle by one thread; rebuild() marks every particle).
+  std::vector<std::uint32_t> act, act_mid, act_end;
+  std::vector<std::uint8_t> stale;
+  void refresh_touching(std::size_t p);
 };
 
 // Sphere–wall contacts, sorted by (particle id, wall). The normal is the wall's inward normal.

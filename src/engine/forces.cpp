@@ -27,7 +27,7 @@ void Simulation::evaluate_pairs(double dt_eval) {
       P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
       t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
       t.params.data(), &t.columns,       t.dissipation.data(), cfg_.model,
-      MinimumImage(box_), dt_eval,       cfg_.max_overlap_fraction};
+      MinimumImage(box_), dt_eval,       cfg_.max_overlap_fraction, t.stale.data()};
   // The table in the ledger's reduction blocks (reduction.hpp); with the ledger, each block's
   // dissipation is summed right after the block is evaluated, while it is in cache, in index
   // order: the same bits as a block_sum over the table afterwards.

@@ -9,6 +9,7 @@
 // path (tests/engine/test_pair_pass.cpp).
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 #include "contact/law.hpp"
@@ -52,6 +53,7 @@ struct PairPass {
   MinimumImage image;
   double dt;                    // [s]
   double max_overlap_fraction;  // of the smaller radius: the blow-up limit
+  std::uint8_t* stale = nullptr;  // per particle: its touching pairs changed (PairTable::stale)
 
   // --- gap test ---
   Gap<double> gap(std::size_t k) const {
@@ -75,6 +77,10 @@ struct PairPass {
   // --- contact bookkeeping: a pair that opened or closed since the last step (rare) ---
   void track(std::size_t k, bool touching) const {
     if (touching == static_cast<bool>(active[k])) return;
+    if (stale) {  // two threads may mark one particle: the same byte, atomically
+      std::atomic_ref<std::uint8_t>(stale[ti[k]]).store(1, std::memory_order_relaxed);
+      std::atomic_ref<std::uint8_t>(stale[tj[k]]).store(1, std::memory_order_relaxed);
+    }
     if (!touching) {
       active[k] = 0;
       flags[k] = 0;

@@ -73,20 +73,22 @@ void Simulation::integrate_first_half(const AffineMap map) {
 
 // The contact force and moment on particle p, in the fixed order that makes results
 // independent of the thread count: its pairs in increasing partner id — first where p is j
-// (receives −F_i and torque_j), then where p is i — then its walls. Pairs not touching
-// contribute exact zeros (out_of(k) = 0; f never is −0).
-inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) const {
-  const std::uint32_t* inc = pairs_.inc.data();
+// (receives −F_i and torque_j), then where p is i — then its walls. Only the touching pairs
+// are read (PairTable::act): the others would add exact zeros (out_of(k) = 0), which change
+// no sum (f starts at +0 and so is never −0).
+inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
+  if (pairs_.stale[p]) pairs_.refresh_touching(p);  // its pairs opened or closed
+  const std::uint32_t* act = pairs_.act.data();
   const auto& out = pairs_.columns.out;
   using V = ForceValues;
-  const std::uint32_t mid = pairs_.inc_mid[p], end = pairs_.inc_start[p + 1];
+  const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
   for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) {
-    f -= out.vec(inc[e], V::force_i);
-    m += out.vec(inc[e], V::torque_j);
+    f -= out.vec(act[e], V::force_i);
+    m += out.vec(act[e], V::torque_j);
   }
   for (std::uint32_t e = mid; e < end; ++e) {
-    f += out.vec(inc[e], V::force_i);
-    m += out.vec(inc[e], V::torque_i);
+    f += out.vec(act[e], V::force_i);
+    m += out.vec(act[e], V::torque_i);
   }
   const std::uint32_t w0 = wall_contacts_.first[p];
   for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -54,6 +56,58 @@ TEST(Contacts, DetectionEqualsBruteForceDuringARun) {
     }
     EXPECT_GT(sim.neighbour_builds(), 1);
   }
+}
+
+// The per-particle sums read only the touching pairs (PairTable::act), kept up to date as
+// contacts open and close: each particle's force must be, bit for bit, the sum of its
+// contacts' forces in increasing partner id (−F_i where it is j, F_i where it is i), then its
+// walls', then gravity — worked out here from the contact list alone.
+TEST(Contacts, ParticleForcesAreTheirContactsSummedInPartnerIdOrder) {
+  testing::Lattice L;
+  L.nx = L.ny = L.nz = 6;
+  L.spacing = 2.0e-4;
+  L.speed = 2e-4;
+  auto [ps, box] = testing::make_lattice(L);  // walls all round
+  SimulationConfig cfg = testing::lab_config();
+  cfg.local_damping = 0.0;
+  cfg.gravity = {0.0, 0.0, -1e-5};  // small: it only has to be part of the sum
+  Simulation sim(std::move(ps), box, cfg);
+  std::size_t opened_or_closed = 0;
+  auto before = engine_contacts(sim);
+  for (int k = 0; k < 40; ++k) {
+    sim.step(5);
+    const auto now = engine_contacts(sim);
+    std::vector<std::pair<ParticleId, ParticleId>> changed;
+    std::set_symmetric_difference(before.begin(), before.end(), now.begin(), now.end(),
+                                  std::back_inserter(changed));
+    opened_or_closed += changed.size();
+    before = now;
+    // per particle id: (partner id, or 2^40 + wall: after every partner; the contact's F_i)
+    std::map<ParticleId, std::vector<std::pair<std::uint64_t, Vec3>>> terms;
+    sim.for_each_contact([&](const ContactView& c) {
+      if (c.is_wall) {
+        terms[c.id_i].push_back({(std::uint64_t{1} << 40) + static_cast<std::uint64_t>(c.wall),
+                                 c.force_i});
+        return;
+      }
+      terms[c.id_i].push_back({c.id_j, c.force_i});
+      terms[c.id_j].push_back({c.id_i, c.force_i});
+    });
+    const ParticleSet& p = sim.particles();
+    for (std::size_t q = 0; q < p.size(); ++q) {
+      auto& t = terms[p.id[q]];
+      std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      Vec3 f;
+      for (const auto& [partner, force_i] : t) {
+        if (partner < p.id[q]) f -= force_i;  // q is the pair's j: it receives −F_i
+        else f += force_i;                    // q is i (or the sphere at a wall)
+      }
+      const Vec3 expected = f + cfg.gravity * p.mass[q];
+      ASSERT_TRUE(std::memcmp(&expected, &p.force[q], sizeof(Vec3)) == 0)
+          << "particle id " << p.id[q] << " at step " << sim.step_count();
+    }
+  }
+  EXPECT_GT(opened_or_closed, 20u);  // contacts did open and close between the checks
 }
 
 TEST(Contacts, PeriodicImageActsLikeTheSamePairInside) {
