@@ -9,14 +9,18 @@
 
 namespace granlab::integration {
 
-// Damping force of one particle for unbalanced force f and velocity v [N].
+// Damping force of one particle for unbalanced force f and velocity v [N]: per component
+// (−α|f|)·sign(v). For v ≠ 0 that is α|f| with the sign of −v (the same bits: α ≥ 0, and
+// (−x)·(±1) is ∓x exactly), a bit operation; sign(v) by comparisons would be a branch on the
+// sign of a velocity, a coin toss the branch predictor loses half the time (it was a fifth of
+// the lab's force pass). v = 0 (or NaN) keeps the product of the definition, (−α|f|)·0.
+inline double local_damping_one(double f, double v, double alpha) {
+  const double a = alpha * std::abs(f);
+  return v > 0.0 || v < 0.0 ? std::copysign(a, -v) : -a * 0.0;
+}
 inline Vec3 local_damping(const Vec3& f, const Vec3& v, double alpha) {
-  Vec3 d;
-  for (int k = 0; k < 3; ++k) {
-    const double s = v[k] > 0.0 ? 1.0 : (v[k] < 0.0 ? -1.0 : 0.0);
-    d[k] = -alpha * std::abs(f[k]) * s;
-  }
-  return d;
+  return {local_damping_one(f.x, v.x, alpha), local_damping_one(f.y, v.y, alpha),
+          local_damping_one(f.z, v.z, alpha)};
 }
 
 }  // namespace granlab::integration

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "integration/critical_timestep.hpp"
@@ -86,6 +87,27 @@ TEST(LocalDamping, OpposesVelocityWithAlphaTimesForcePerComponent) {
   EXPECT_DOUBLE_EQ(d.z, 0.0);         // sign(0) = 0
   // Its power is never positive.
   EXPECT_LE(dot(d, v), 0.0);
+}
+
+// Bit for bit the definition F_d = (−α|F|)·sign(v), sign(0) = 0, on values of every kind:
+// signed zeros, subnormals, tiny and huge magnitudes, both signs.
+TEST(LocalDamping, IsTheDefinitionBitForBit) {
+  auto definition = [](double f, double v, double alpha) {
+    const double s = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+    return -alpha * std::abs(f) * s;
+  };
+  std::vector<double> xs{0.0, -0.0, 1e-310, -1e-310, 1e-300, -3e-200, 0.5, -0.7, 1.0, -2.5, 3e150, -7e200};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), e(-300.0, 300.0);
+  for (int k = 0; k < 2000; ++k) xs.push_back(u(rng) * std::pow(10.0, e(rng)));
+  for (const double alpha : {0.0, 0.3, 0.7, 0.999})
+    for (double f : xs)
+      for (std::size_t t = 0; t < xs.size(); t += 7) {
+        const double v = xs[t];
+        const double got = local_damping(Vec3{f, f, f}, Vec3{v, -v, v}, alpha).y;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(definition(f, -v, alpha)))
+            << "f " << f << " v " << -v << " alpha " << alpha;
+      }
 }
 
 TEST(CriticalStep, HandWorkedMinimumOverModes) {
