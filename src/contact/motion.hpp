@@ -81,25 +81,34 @@ inline std::optional<ContactMotion> sphere_sphere_motion(const Vec3& d_ij, const
   return sphere_sphere_motion_touching(d_ij, dist2, v_i, w_i, r_i, v_j, w_j, r_j, dt);
 }
 
-// Sphere i and a planar wall through point p with unit normal n_w pointing into the
-// sphere's side, moving (translating) at v_w. Branch length r_i − u_n (contact point on the
-// plane). Returns nothing when the sphere does not reach the plane.
-inline std::optional<ContactMotion> sphere_wall_motion(const Vec3& x_i, const Vec3& v_i,
-                                                       const Vec3& w_i, double r_i, const Vec3& p,
-                                                       const Vec3& n_w, const Vec3& v_w,
-                                                       double dt) {
-  const double gap = dot(x_i - p, n_w);  // distance of the centre from the plane
-  if (gap >= r_i) return std::nullopt;
-  ContactMotion m;
+// Sphere i and a planar wall with unit normal n_w pointing into the sphere's side, moving
+// (translating) at v_w, when the sphere's centre is at gap = (x_i − p)·n_w < r_i from the
+// plane (p a point of it): the sphere reaches the plane. Branch length r_i − u_n (contact
+// point on the plane). S: one contact (double) or a pack of lanes.
+template <class S>
+[[gnu::always_inline]] inline BasicContactMotion<S> sphere_wall_motion_touching(
+    S gap, const VecOf<S>& v_i, const VecOf<S>& w_i, S r_i, const VecOf<S>& n_w,
+    const VecOf<S>& v_w, S dt) {
+  BasicContactMotion<S> m;
   m.n = n_w;  // from the wall (j) to the sphere (i)
   m.u_n = r_i - gap;
   m.arm_i = gap;  // contact point on the plane: r_i − u_n
   m.arm_j = 0.0;
   m.dt = dt;
   // The wall translates without spinning: its contact point moves at v_w.
-  const Vec3 v_c = v_i - v_w + cross(m.n, w_i * m.arm_i);
+  const VecOf<S> v_c = v_i - v_w + cross(m.n, w_i * m.arm_i);
   detail::fill_increments(m, v_c, w_i, 0.5 * dot(w_i, m.n));
   return m;
+}
+
+// The checked form: returns nothing when the sphere does not reach the plane.
+inline std::optional<ContactMotion> sphere_wall_motion(const Vec3& x_i, const Vec3& v_i,
+                                                       const Vec3& w_i, double r_i, const Vec3& p,
+                                                       const Vec3& n_w, const Vec3& v_w,
+                                                       double dt) {
+  const double gap = dot(x_i - p, n_w);  // distance of the centre from the plane
+  if (gap >= r_i) return std::nullopt;
+  return sphere_wall_motion_touching(gap, v_i, w_i, r_i, n_w, v_w, dt);
 }
 
 }  // namespace granlab::contact

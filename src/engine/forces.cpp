@@ -1,4 +1,4 @@
-// The contact passes: every candidate pair (pair_pass.hpp) and wall contact
+// The contact passes: every candidate pair (pair_pass.hpp) and wall contact (wall_pass.hpp)
 // evaluated through the contact law (src/contact) into contact-indexed arrays. Each contact is
 // independent (parallel, any schedule); the per-particle sums are taken afterwards in a fixed
 // order (step.cpp).
@@ -14,6 +14,7 @@
 #include "contact/params.hpp"
 #include "core/pack.hpp"
 #include "engine/pair_pass.hpp"
+#include "engine/wall_pass.hpp"
 #include "engine/reduction.hpp"
 #include "engine/simulation.hpp"
 
@@ -63,46 +64,30 @@ template <bool Ledger>
 void Simulation::evaluate_walls(double dt_eval) {
   WallContactTable& t = wall_contacts_;
   const std::size_t n = t.size();
-  const contact::ModelParams model = cfg_.model;
-  const contact::WallModel wm = cfg_.wall_model;
-  const double frac = cfg_.max_overlap_fraction;
-  std::array<Vec3, walls::kWallCount> point{}, normal{}, velocity{};
+  WallPass<kPackWidth, Ledger> pass{
+      P_.x.data(),        P_.v.data(),      P_.w.data(),      P_.radius.data(),
+      t.p.data(),         t.wall.data(),    t.active.data(),  t.flags.data(),
+      t.params.data(),    t.state.data(),   t.out.data(),     t.dissipation.data(),
+      cfg_.model,         cfg_.wall_model,  {},               {},
+      {},                 dt_eval,          cfg_.max_overlap_fraction};
   for (int q = 0; q < walls::kWallCount; ++q) {
     const auto id = static_cast<walls::WallId>(q);
     const int a = walls::axis_of(id);
-    normal[q] = walls::inward_normal(id);
-    point[q][a] = walls_[q].position;
-    velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
+    pass.normal[q] = walls::inward_normal(id);
+    pass.point[q][a] = walls_[q].position;
+    pass.velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
   }
-  // A wall contact is a whole evaluation of the one-contact law (about 0.1 µs), so a few
-  // hundred of them are worth sharing (a lab sample of 10,000 spheres has about 3000).
+  // A wall contact is a whole evaluation of the law, so a few hundred of them are worth
+  // sharing (a lab sample of 10,000 spheres has about 3000 candidates).
   constexpr std::size_t kShareFrom = 512;
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(| : bad) \
-    if (n >= std::min(kShareFrom, parallel_min_items()))
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = t.p[k];
-    const int q = t.wall[k];
-    const auto m = contact::sphere_wall_motion(P_.x[i], P_.v[i], P_.w[i], P_.radius[i], point[q],
-                                               normal[q], velocity[q], dt_eval);
-    if (!m) {
-      if (t.active[k]) {
-        t.active[k] = 0;
-        t.flags[k] = 0;
-        t.state[k] = {};
-      }
-      continue;
-    }
-    if (!t.active[k]) {
-      t.params[k] = contact::sphere_wall_params(model, wm, P_.radius[i]);
-      t.state[k] = {};
-      t.active[k] = 1;
-    }
-    const contact::ContactResult res = contact::evaluate(t.params[k], t.state[k], *m, Ledger);
-    t.out[k] = {res.force_i, res.torque_i, {}};
-    t.flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
-    if constexpr (Ledger) t.dissipation[k] = res.dissipated;
-    bad |= m->u_n > frac * P_.radius[i] ? 1 : 0;
+#pragma omp parallel reduction(| : bad) if (n >= std::min(kShareFrom, parallel_min_items()))
+  {
+    // This thread's contiguous share (each entry is independent: any split gives the same
+    // bits).
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+    bad |= wall_range(pass, n * me / threads, n * (me + 1) / threads) ? 1 : 0;
   }
   overlap_blown_ = overlap_blown_ || bad != 0;
 }

@@ -16,9 +16,11 @@ namespace {
 
 void expect_clean_stop(const char* signal, int status) {
   const fs::path d = granlab::testing::scratch_dir(std::string("interrupt_") + signal);
-  // a shear long enough to be running when the signal comes (about a minute uninterrupted)
+  // a shear long enough to be running when the signal comes at 3 s: at a tenth of the tiny
+  // test's rate, about 25 s uninterrupted (its preparation takes about 1 s)
   granlab::testing::write_file(
-      d / "c.toml", granlab::testing::tiny_lab_config("ctc", "0.3", "snapshot_strains = []\nfigures = false\n"));
+      d / "c.toml", granlab::testing::tiny_lab_config("ctc", "0.3", "snapshot_strains = []\nfigures = false\n",
+                                                      "5e-5"));
   const auto r = granlab::testing::run_command(
       std::string("timeout --preserve-status -s ") + signal + " 3 " + GRANLAB_BINARY + " run " +
           (d / "c.toml").string() + " --out " + (d / "out").string() +

@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/error.hpp"
+#include "engine/simulation.hpp"
 #include "support/run_granlab.hpp"
 #include "support/run_outputs.hpp"
 #include "support/tiny_lab.hpp"
@@ -35,6 +37,17 @@ void flip_byte(const fs::path& file, std::size_t offset) {
   overwrite(file, offset, b);
 }
 
+// Whether the newest checkpoint of run folder `run` is one of `stage` (false while none is
+// written or one is being replaced).
+bool newest_checkpoint_is(const fs::path& run, const std::string& stage) {
+  try {
+    return granlab::engine::read_checkpoint_label((run / "checkpoint.state").string())
+               .find("run_stage = \"" + stage + "\"") != std::string::npos;
+  } catch (const granlab::Error&) {
+    return false;
+  }
+}
+
 class Resume : public ::testing::Test {
  protected:
   // The uninterrupted run, and one stopped by SIGTERM once it has two checkpoints (in a folder
@@ -53,11 +66,14 @@ class Resume : public ::testing::Test {
     const pid_t pid = start_granlab({"run", (d_ / "c.toml").string(), "--out",
                                      (d_ / "stopped").string(), "--quiet", "--threads", "1"},
                                     d_);
+    // Signalled once it has two checkpoints and has reached isotropic compression: no sphere
+    // is placed after that, so the signal is caught within a step ("at step N"), never during
+    // a layer's placement (which says "while placing sphere ...").
     const auto t0 = std::chrono::steady_clock::now();
-    while (!fs::exists(d_ / "stopped" / "checkpoint.prev.state") &&
+    while (!(fs::exists(d_ / "stopped" / "checkpoint.prev.state") &&
+             newest_checkpoint_is(d_ / "stopped", "isotropic")) &&
            std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     status_ = signal_and_wait(pid, SIGTERM);
     message_ = read_file(d_ / "bg_stderr.txt");
   }

@@ -8,7 +8,8 @@
 namespace granlab::testing {
 
 inline std::string tiny_lab_config(const std::string& test, const std::string& final_strain,
-                                   const std::string& output_table) {
+                                   const std::string& output_table,
+                                   const std::string& strain_rate = "5e-4") {
   return R"(seed = 3
 [assembly]
 n_particles = 300
@@ -23,7 +24,7 @@ equilibrium_max_steps = 20000
 max_steps = 100000
 [shear]
 test = ")" + test + R"("
-strain_rate = 5e-4
+strain_rate = )" + strain_rate + R"(
 final_strain = )" + final_strain + "\n[output]\n" + output_table;
 }
 
