@@ -14,20 +14,15 @@
 
 #include "contact/model.hpp"
 #include "core/pack.hpp"
+#include "pass_checks.hpp"
 #include "engine/lane_columns.hpp"
 #include "engine/pair_pass.hpp"
 
 namespace granlab::engine {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using testing::same_bits;
+using testing::same_bytes;
 
 // A cloud of spheres in a periodic box and the pairs of a neighbour list over them (every pair
 // within reach + skin), with one pair table per path.
@@ -126,8 +121,7 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
   Cloud::Table<W> scalar(n), packed(n);
   std::mt19937_64 g(seed + 100);
   const double dt = 2e-2;
-  int touching_max = 0, opened = 0, sliding = 0;
-  std::vector<std::uint8_t> was(n, 0);
+  testing::Coverage covered;
   for (int step = 0; step < 150; ++step) {
     c.move(g, dt);
     const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n);
@@ -139,9 +133,7 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
     for (std::size_t k = 0; k < n; ++k) {
       // every entry, touching or not: the ones apart hold zero history and forces in both
       const contact::ContactState a = scalar.columns.state.get(k), b = packed.columns.state.get(k);
-      ASSERT_TRUE(same_bits(a.F_s, b.F_s) && same_bits(a.M_r, b.M_r) && same_bits(a.M_t, b.M_t) &&
-                  same_bits(a.n, b.n))
-          << "history of entry " << k << " at step " << step;
+      ASSERT_TRUE(same_bits(a, b)) << "history of entry " << k << " at step " << step;
       const ContactForces p = scalar.columns.out.get(k), q = packed.columns.out.get(k);
       ASSERT_TRUE(same_bits(p.force_i, q.force_i) && same_bits(p.torque_i, q.torque_i) &&
                   same_bits(p.torque_j, q.torque_j))
@@ -151,22 +143,15 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
         continue;
       }
       if constexpr (Ledger) {
-        const contact::Dissipation &d = scalar.diss[k], &e = packed.diss[k];
-        ASSERT_TRUE(same_bits(d.D_s, e.D_s) && same_bits(d.D_r, e.D_r) && same_bits(d.D_t, e.D_t) &&
-                    same_bits(d.D_visc, e.D_visc))
+        ASSERT_TRUE(same_bits(scalar.diss[k], packed.diss[k]))
             << "dissipation of entry " << k << " at step " << step;
       }
-      opened += was[k] ? 0 : 1;
-      sliding += scalar.flags[k] & kSliding ? 1 : 0;
     }
-    int touching = 0;
-    for (std::size_t k = 0; k < n; ++k) touching += scalar.active[k];
-    touching_max = std::max(touching_max, touching);
-    was = scalar.active;
+    covered.after_step(scalar.active, scalar.flags);
   }
-  EXPECT_GT(touching_max, 3 * W);  // whole packs were formed, and the rest went one by one
-  EXPECT_GT(opened, 100);          // contacts formed during the run (and others opened)
-  EXPECT_GT(sliding, 50);          // the sliding limit was reached
+  EXPECT_GT(covered.touching_max, 3 * W);  // whole packs were formed, and the rest went one by one
+  EXPECT_GT(covered.opened, 100);          // contacts formed during the run (and others opened)
+  EXPECT_GT(covered.sliding, 50);          // the sliding limit was reached
 }
 
 TEST(PairPass, Packs4MatchOneByOne) { expect_packs_match_one_by_one<4, false, false>(1); }

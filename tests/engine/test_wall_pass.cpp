@@ -7,27 +7,20 @@
 
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cstdint>
-#include <cstring>
 #include <random>
 #include <vector>
 
 #include "contact/model.hpp"
 #include "core/pack.hpp"
 #include "engine/wall_pass.hpp"
+#include "pass_checks.hpp"
 
 namespace granlab::engine {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using testing::same_bits;
+using testing::same_bytes;
 
 // Spheres in a box [0, L]³ with a wall on each face, and every (sphere, wall) pair within
 // reach + skin as the table's candidates, with one table per path.
@@ -123,8 +116,7 @@ void expect_packs_match_one_by_one(std::uint64_t seed, bool mixed = false) {
   Box6::Table scalar(n), packed(n);
   std::mt19937_64 g(seed + 100);
   const double dt = 2e-2;
-  int touching_max = 0, opened = 0, sliding = 0;
-  std::vector<std::uint8_t> was(n, 0);
+  testing::Coverage covered;
   for (int step = 0; step < 120; ++step) {
     b.move(g, dt);
     const bool bad_scalar = wall_range(b.pass<1, Ledger>(scalar, dt), 0, n);
@@ -136,31 +128,22 @@ void expect_packs_match_one_by_one(std::uint64_t seed, bool mixed = false) {
     ASSERT_TRUE(same_bytes(scalar.flags, packed.flags)) << "step " << step;
     ASSERT_TRUE(same_bytes(scalar.params, packed.params)) << "step " << step;
     for (std::size_t k = 0; k < n; ++k) {
-      const contact::ContactState &s = scalar.state[k], &t = packed.state[k];
-      ASSERT_TRUE(same_bits(s.F_s, t.F_s) && same_bits(s.M_r, t.M_r) && same_bits(s.M_t, t.M_t) &&
-                  same_bits(s.n, t.n))
+      ASSERT_TRUE(same_bits(scalar.state[k], packed.state[k]))
           << "history of entry " << k << " at step " << step;
       if (!scalar.active[k]) continue;
       const ContactForces &f = scalar.out[k], &e = packed.out[k];
       ASSERT_TRUE(same_bits(f.force_i, e.force_i) && same_bits(f.torque_i, e.torque_i))
           << "forces of entry " << k << " at step " << step;
       if constexpr (Ledger) {
-        const contact::Dissipation &d = scalar.diss[k], &c = packed.diss[k];
-        ASSERT_TRUE(same_bits(d.D_s, c.D_s) && same_bits(d.D_r, c.D_r) && same_bits(d.D_t, c.D_t) &&
-                    same_bits(d.D_visc, c.D_visc))
+        ASSERT_TRUE(same_bits(scalar.diss[k], packed.diss[k]))
             << "dissipation of entry " << k << " at step " << step;
       }
-      opened += was[k] ? 0 : 1;
-      sliding += scalar.flags[k] & kSliding ? 1 : 0;
     }
-    int touching = 0;
-    for (std::size_t k = 0; k < n; ++k) touching += scalar.active[k];
-    touching_max = std::max(touching_max, touching);
-    was = scalar.active;
+    covered.after_step(scalar.active, scalar.flags);
   }
-  EXPECT_GT(touching_max, 20 * W);  // many whole packs, and a remainder one by one
-  EXPECT_GT(opened, 100);           // contacts formed during the run (and others opened)
-  EXPECT_GT(sliding, 50);           // the sliding limit was reached
+  EXPECT_GT(covered.touching_max, 20 * W);  // many whole packs, and a remainder one by one
+  EXPECT_GT(covered.opened, 100);           // contacts formed during the run (and others opened)
+  EXPECT_GT(covered.sliding, 50);           // the sliding limit was reached
 }
 
 TEST(WallPass, Packs4MatchOneByOne) { expect_packs_match_one_by_one<4, false, false>(1); }
