@@ -59,7 +59,6 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   flags.assign(n, 0);
   params.assign(n, {});
   columns.assign(n);
-  dissipation.assign(n, {});
   adopt_history(*this, keys, history);
 
   // Incidence lists, each particle's pairs in increasing partner id (a fixed summation order).

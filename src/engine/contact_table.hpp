@@ -127,7 +127,6 @@ class PairTable {
   // The history, the last forces and the law's springs, in blocks of the engine's pack width:
   // the pair pass streams them (pair_pass.hpp).
   PairColumns<kPackWidth> columns;
-  std::vector<contact::Dissipation> dissipation;  // last step's (ledger on) [J]
   void set_params(std::size_t k, const contact::ContactParams& p) {
     params[k] = p;
     columns.hot.set(k, p);

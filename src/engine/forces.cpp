@@ -27,16 +27,14 @@ void Simulation::evaluate_pairs(double dt_eval) {
   const PairPass<kPackWidth, Ledger, Dashpots> pass{
       P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
       t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
-      t.params.data(), &t.columns,       t.dissipation.data(), cfg_.model,
-      MinimumImage(box_), dt_eval,       cfg_.max_overlap_fraction, t.stale.data()};
+      t.params.data(), &t.columns,       cfg_.model,           MinimumImage(box_),
+      dt_eval,         cfg_.max_overlap_fraction,               t.stale.data()};
   // The table in the ledger's reduction blocks (reduction.hpp); with the ledger, each block's
-  // dissipation is summed right after the block is evaluated, while it is in cache, in index
-  // order: the same bits as a block_sum over the table afterwards.
+  // dissipation is summed as its contacts are evaluated, in index order (pair_range): the
+  // same bits at any thread count.
   const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<contact::Dissipation>& sums = pair_dissipation_blocks_;
   if constexpr (Ledger) sums.assign(blocks, contact::Dissipation{});
-  const std::uint8_t* const active = t.active.data();
-  const contact::Dissipation* const diss = t.dissipation.data();
   contact::Dissipation* const sums_out = sums.data();
   int bad = 0;
 #pragma omp parallel reduction(| : bad) if (n >= parallel_min_items())
@@ -48,13 +46,9 @@ void Simulation::evaluate_pairs(double dt_eval) {
     const std::size_t b_begin = blocks * me / threads, b_end = blocks * (me + 1) / threads;
     for (std::size_t b = b_begin; b < b_end; ++b) {
       const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
-      bad |= pair_range<kPackWidth>(pass, begin, end) ? 1 : 0;
-      if constexpr (Ledger) {
-        contact::Dissipation sum{};
-        for (std::size_t k = begin; k < end; ++k)
-          sum += active[k] ? diss[k] : contact::Dissipation{};
-        sums_out[b] = sum;
-      }
+      contact::Dissipation sum{};
+      bad |= pair_range<kPackWidth>(pass, begin, end, sum) ? 1 : 0;
+      if constexpr (Ledger) sums_out[b] = sum;
     }
   }
   overlap_blown_ = overlap_blown_ || bad != 0;

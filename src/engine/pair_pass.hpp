@@ -48,7 +48,6 @@ struct PairPass {
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
   PairColumns<W>* columns;  // history, last forces, the law's springs
-  contact::Dissipation* diss;
   contact::ModelParams model;
   MinimumImage image;
   double dt;                    // [s]
@@ -102,8 +101,9 @@ struct PairPass {
   }
 
   // --- the law (docs/contact-model.md, "The law, in order") ---
-  // One touching contact k. Returns whether its overlap exceeds the blow-up limit.
-  bool one(std::size_t k, const Vec3& d, double dist2) const {
+  // One touching contact k; with the ledger its dissipation is added to `dissipated`.
+  // Returns whether its overlap exceeds the blow-up limit.
+  bool one(std::size_t k, const Vec3& d, double dist2, contact::Dissipation& dissipated) const {
     const std::uint32_t i = ti[k], j = tj[k];
     const contact::ContactMotion m =
         contact::sphere_sphere_motion_touching(d, dist2, v[i], w[i], r[i], v[j], w[j], r[j], dt);
@@ -112,14 +112,16 @@ struct PairPass {
     columns->state.set(k, s);
     columns->out.set(k, {res.force_i, res.torque_i, res.torque_j});
     flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
-    if constexpr (Ledger) diss[k] = res.dissipated;
+    if constexpr (Ledger) dissipated += res.dissipated;
     return m.u_n > max_overlap_fraction * std::min(r[i], r[j]);
   }
   // The W candidates k .. k+W-1 (k a multiple of W; one block of the columns) on one pack,
   // their gaps g: the law runs on every lane and keeps the results of the touching ones. The
   // others, apart (finite separations, negative overlaps) and holding zero history and forces,
-  // keep their values. Returns whether a touching overlap exceeds the blow-up limit.
-  bool pack(std::size_t k, const Gap<Pack<W>>& g) const {
+  // keep their values. With the ledger the touching lanes' dissipation is added to
+  // `dissipated`, lane by lane in entry order. Returns whether a touching overlap exceeds the
+  // blow-up limit.
+  bool pack(std::size_t k, const Gap<Pack<W>>& g, contact::Dissipation& dissipated) const {
     const Mask<W> on = g.touching;
     const std::uint32_t *i = ti + k, *j = tj + k;
     const Pack<W> ri = gather<W>(r, i), rj = gather<W>(r, j);
@@ -140,7 +142,7 @@ struct PairPass {
     for (int l = 0; l < W; ++l) flags[k + l] = flags_of(sliding[l], rolling[l], twisting[l]);
     if constexpr (Ledger)
       for (int l = 0; l < W; ++l)
-        if (on[l]) diss[k + l] = contact::dissipation_lane(res.dissipated, l);
+        if (on[l]) dissipated += contact::dissipation_lane(res.dissipated, l);
     return any_lane(on && m.u_n > max_overlap_fraction * select(rj < ri, rj, ri));  // as std::min
   }
 };
@@ -148,10 +150,13 @@ struct PairPass {
 // Pairs [begin, end) of the table (begin a multiple of W): the gap test, the contact
 // bookkeeping, and the law on the touching contacts — W consecutive candidates at a time when
 // W > 1, as the table's blocks hold them (the neighbour build puts the pairs that overlap
-// first, so whole packs of them touch), the remainder one by one. Returns whether an overlap
-// exceeded the blow-up limit.
+// first, so whole packs of them touch), the remainder one by one. With the ledger, the
+// touching contacts' dissipation is added to `dissipated` in entry order (the ledger's order:
+// the same at any pack width and thread count). Returns whether an overlap exceeded the
+// blow-up limit.
 template <int W, bool Ledger, bool Dashpots>
-bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std::size_t end) {
+bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std::size_t end,
+                contact::Dissipation& dissipated) {
   bool bad = false;
   std::size_t k = begin;
   if constexpr (W > 1)
@@ -159,12 +164,12 @@ bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std
       if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
       const Gap<Pack<W>> g = pass.gaps(k);
       for (int l = 0; l < W; ++l) pass.track(k + l, g.touching[l]);
-      if (any_lane(g.touching)) bad = pass.pack(k, g) || bad;
+      if (any_lane(g.touching)) bad = pass.pack(k, g, dissipated) || bad;
     }
   for (; k < end; ++k) {
     const Gap<double> g = pass.gap(k);
     pass.track(k, g.touching);
-    if (g.touching) bad = pass.one(k, g.d, g.dist2) || bad;
+    if (g.touching) bad = pass.one(k, g.d, g.dist2, dissipated) || bad;
   }
   return bad;
 }

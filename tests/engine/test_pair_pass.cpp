@@ -1,7 +1,7 @@
 // The engine's pair loop (pair_range of engine/pair_pass.hpp) on blocks of W consecutive
 // candidates, touching or not, gives every table entry the bits of its one-contact path: the gap test, the
 // bookkeeping of contacts that open and close, the law with its history, forces, flags and
-// dissipation, and the blow-up flag. Over many steps of random particles, for every pack width a build can use
+// dissipation (summed in entry order), and the blow-up flag. Over many steps of random particles, for every pack width a build can use
 // (4 and 8 compile on any target) and for the width this build runs (kPackWidth).
 
 #include <gtest/gtest.h>
@@ -38,8 +38,7 @@ struct Cloud {
     std::vector<std::uint8_t> active, flags;
     std::vector<contact::ContactParams> params;
     PairColumns<W> columns;
-    std::vector<contact::Dissipation> diss;
-    explicit Table(std::size_t n) : active(n), flags(n), params(n), diss(n) { columns.assign(n); }
+    explicit Table(std::size_t n) : active(n), flags(n), params(n) { columns.assign(n); }
   };
 
   explicit Cloud(std::uint64_t seed, bool dashpots) {
@@ -82,19 +81,20 @@ struct Cloud {
   template <bool Ledger, bool Dashpots, int W>
   PairPass<W, Ledger, Dashpots> pass(Table<W>& t, double dt) const {
     return {x.data(),        v.data(),   w.data(),      r.data(), ti.data(),         tj.data(),
-            t.active.data(), t.flags.data(), t.params.data(), &t.columns, t.diss.data(), model,
+            t.active.data(), t.flags.data(), t.params.data(), &t.columns, model,
             MinimumImage(box), dt,       0.05};
   }
 };
 
-// Every candidate through the one-contact path.
+// Every candidate through the one-contact path; the dissipation summed in entry order.
 template <int W, bool Ledger, bool Dashpots>
-bool one_by_one(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n) {
+bool one_by_one(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n,
+                contact::Dissipation& dissipated) {
   bool bad = false;
   for (std::size_t k = 0; k < n; ++k) {
     const Gap<double> g = pass.gap(k);
     pass.track(k, g.touching);
-    if (g.touching) bad = pass.one(k, g.d, g.dist2) || bad;
+    if (g.touching) bad = pass.one(k, g.d, g.dist2, dissipated) || bad;
   }
   return bad;
 }
@@ -124,9 +124,10 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
   testing::Coverage covered;
   for (int step = 0; step < 150; ++step) {
     c.move(g, dt);
-    const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n);
+    contact::Dissipation d_scalar{}, d_packed{};
+    const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n, d_scalar);
     expect_gaps_match(c.pass<Ledger, Dashpots>(packed, dt), n);
-    const bool bad_packed = pair_range(c.pass<Ledger, Dashpots>(packed, dt), 0, n);
+    const bool bad_packed = pair_range(c.pass<Ledger, Dashpots>(packed, dt), 0, n, d_packed);
     EXPECT_EQ(bad_scalar, bad_packed);
     ASSERT_TRUE(same_bytes(scalar.active, packed.active)) << "step " << step;
     ASSERT_TRUE(same_bytes(scalar.flags, packed.flags)) << "step " << step;
@@ -142,10 +143,15 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
         ASSERT_TRUE(same_bits(a.n, Vec3{}) && same_bits(p.force_i, Vec3{})) << "entry " << k;
         continue;
       }
-      if constexpr (Ledger) {
-        ASSERT_TRUE(same_bits(scalar.diss[k], packed.diss[k]))
-            << "dissipation of entry " << k << " at step " << step;
+    }
+    // the step's dissipation, summed in entry order by both paths (the ledger's sum)
+    ASSERT_TRUE(same_bits(d_scalar, d_packed)) << "dissipation at step " << step;
+    if constexpr (Ledger) {
+      if (step > 20) {
+        ASSERT_GT(d_scalar.D_s, 0.0) << "sliding dissipates at step " << step;
       }
+    } else {
+      ASSERT_TRUE(same_bits(d_scalar, contact::Dissipation{})) << "no ledger, no sum";
     }
     covered.after_step(scalar.active, scalar.flags);
   }
