@@ -20,6 +20,19 @@
 
 namespace granlab::engine {
 
+namespace {
+// Inside a parallel region: this thread's contiguous share [begin, end) of n independent
+// items (any split gives the same bits).
+struct Share {
+  std::size_t begin, end;
+};
+Share this_threads_share(std::size_t n) {
+  const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+  const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+  return {n * me / threads, n * (me + 1) / threads};
+}
+}  // namespace
+
 template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
   PairTable& t = pairs_;
@@ -39,12 +52,8 @@ void Simulation::evaluate_pairs(double dt_eval) {
   int bad = 0;
 #pragma omp parallel reduction(| : bad) if (n >= parallel_min_items())
   {
-    // This thread's contiguous share of whole blocks (each pair is independent: any split
-    // gives the same bits).
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t b_begin = blocks * me / threads, b_end = blocks * (me + 1) / threads;
-    for (std::size_t b = b_begin; b < b_end; ++b) {
+    const Share share = this_threads_share(blocks);  // of whole blocks
+    for (std::size_t b = share.begin; b < share.end; ++b) {
       const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
       contact::Dissipation sum{};
       bad |= pair_range<kPackWidth>(pass, begin, end, sum) ? 1 : 0;
@@ -77,11 +86,8 @@ void Simulation::evaluate_walls(double dt_eval) {
   int bad = 0;
 #pragma omp parallel reduction(| : bad) if (n >= std::min(kShareFrom, parallel_min_items()))
   {
-    // This thread's contiguous share (each entry is independent: any split gives the same
-    // bits).
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-    bad |= wall_range(pass, n * me / threads, n * (me + 1) / threads) ? 1 : 0;
+    const Share share = this_threads_share(n);
+    bad |= wall_range(pass, share.begin, share.end) ? 1 : 0;
   }
   overlap_blown_ = overlap_blown_ || bad != 0;
 }

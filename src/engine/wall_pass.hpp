@@ -76,15 +76,15 @@ struct WallPass {
     if constexpr (Ledger) diss[k] = res.dissipated;
     return m.u_n > max_overlap_fraction * r[i];
   }
-  // W touching contacts k[0..W-1] on one pack. The law's variant (dashpots or not) is that of
-  // each contact's parameters, as in one(): a pack whose contacts differ goes one by one.
-  // Returns whether an overlap exceeds the blow-up limit.
-  bool pack(const std::uint32_t* k) const {
+  // W touching contacts k[0..W-1] at gaps g[0..W-1] (from gap()) on one pack. The law's
+  // variant (dashpots or not) is that of each contact's parameters, as in one(): a pack whose
+  // contacts differ goes one by one. Returns whether an overlap exceeds the blow-up limit.
+  bool pack(const std::uint32_t* k, const double* g) const {
     int with_dashpots = 0;
     for (int l = 0; l < W; ++l) with_dashpots += contact::no_dashpots(params[k[l]]) ? 0 : 1;
     if (with_dashpots != 0 && with_dashpots != W) {
       bool bad = false;
-      for (int l = 0; l < W; ++l) bad = one(k[l], gap(k[l])) || bad;
+      for (int l = 0; l < W; ++l) bad = one(k[l], g[l]) || bad;
       return bad;
     }
     std::uint32_t i[W], q[W];
@@ -94,9 +94,8 @@ struct WallPass {
     }
     const Pack<W> ri = gather<W>(r, i);
     const VecPack<W> n = gather<W>(normal.data(), q);
-    const Pack<W> g = dot(gather<W>(x, i) - gather<W>(point.data(), q), n);
     const auto m = contact::sphere_wall_motion_touching<Pack<W>>(
-        g, gather<W>(v, i), gather<W>(w, i), ri, n, gather<W>(velocity.data(), q), Pack<W>(dt));
+        granlab::load<W>(g), gather<W>(v, i), gather<W>(w, i), ri, n, gather<W>(velocity.data(), q), Pack<W>(dt));
     contact::BasicContactState<Pack<W>> s = contact::load_state<W>(state, k);
     const auto res = with_dashpots == W
                          ? contact::evaluate_as<Ledger, true>(
@@ -119,7 +118,8 @@ struct WallPass {
 template <int W, bool Ledger>
 bool wall_range(const WallPass<W, Ledger>& pass, std::size_t begin, std::size_t end) {
   bool bad = false;
-  std::uint32_t lanes[W > 1 ? W : 1];
+  std::uint32_t lanes[W > 1 ? W : 1];  // the touching entries not yet evaluated, and their gaps
+  double gaps[W > 1 ? W : 1];
   int filled = 0;
   for (std::size_t k = begin; k < end; ++k) {
     const double g = pass.gap(k);
@@ -127,16 +127,17 @@ bool wall_range(const WallPass<W, Ledger>& pass, std::size_t begin, std::size_t 
     pass.track(k, touching);
     if (!touching) continue;
     if constexpr (W > 1) {
-      lanes[filled++] = static_cast<std::uint32_t>(k);
+      lanes[filled] = static_cast<std::uint32_t>(k);
+      gaps[filled++] = g;
       if (filled == W) {
-        bad = pass.pack(lanes) || bad;
+        bad = pass.pack(lanes, gaps) || bad;
         filled = 0;
       }
     } else {
       bad = pass.one(k, g) || bad;
     }
   }
-  for (int l = 0; l < filled; ++l) bad = pass.one(lanes[l], pass.gap(lanes[l])) || bad;
+  for (int l = 0; l < filled; ++l) bad = pass.one(lanes[l], gaps[l]) || bad;
   return bad;
 }
 
