@@ -99,6 +99,14 @@ struct PairPass {
       __builtin_prefetch(&w[tj[k + l]]);
     }
   }
+  // Start fetching what the gap test will read of the partners j of candidates k .. k+W-1
+  // (at 40k spheres a tenth of the step is spent waiting for them without it).
+  void prefetch_gap(std::size_t k) const {
+    for (int l = 0; l < W; ++l) {
+      __builtin_prefetch(&x[tj[k + l]]);
+      __builtin_prefetch(&r[tj[k + l]]);
+    }
+  }
 
   // --- the law (docs/contact-model.md, "The law, in order") ---
   // One touching contact k; with the ledger its dissipation is added to `dissipated`.
@@ -162,6 +170,7 @@ bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std
   if constexpr (W > 1)
     for (; k + W <= end; k += W) {
       if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
+      if (k + 9 * W <= end) pass.prefetch_gap(k + 8 * W);  // their positions, eight ahead
       const Gap<Pack<W>> g = pass.gaps(k);
       for (int l = 0; l < W; ++l) pass.track(k + l, g.touching[l]);
       if (any_lane(g.touching)) bad = pass.pack(k, g, dissipated) || bad;

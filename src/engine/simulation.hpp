@@ -155,6 +155,7 @@ class Simulation {
   void update_neighbours();
   void evaluate_contacts(double dt_eval);
   void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m);  // step.cpp
+  void prefetch_contact_forces(std::size_t p) const;
   // Forces gathered per particle, local damping, and (kick) the second half kick; ledger: D_d, W_g.
   void gather_damp_kick(bool kick);
   void book_keeping();  // step.cpp: boundary work, wall response stiffness, ledger dissipation

@@ -98,10 +98,29 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
   }
 }
 
+// Start fetching the outputs that sum_contact_forces(p) will read, a few particles ahead: at 40k
+// spheres they are no longer in the cache (docs/benchmark.md, "Where the time goes").
+inline void Simulation::prefetch_contact_forces(std::size_t p) const {
+  if (pairs_.stale[p]) return;  // its lists are filtered again before they are read
+  const std::uint32_t* act = pairs_.act.data();
+  const auto& out = pairs_.columns.out;
+  using V = ForceValues;
+  const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
+  auto fetch = [&](std::uint32_t k, int torque) {  // rows f .. f+2 span at most two lines
+    for (int f : {V::force_i, torque}) {
+      __builtin_prefetch(out.address(k, f));
+      __builtin_prefetch(out.address(k, f + 2));
+    }
+  };
+  for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) fetch(act[e], V::torque_j);
+  for (std::uint32_t e = mid; e < end; ++e) fetch(act[e], V::torque_i);
+}
+
 namespace {
 // Particles per block of the ledger's damping sums: fixed (independent of the thread count, so
 // the sums have the same bits at any thread count) and small enough to balance two threads.
 inline constexpr std::size_t kParticleBlock = 256;
+inline constexpr std::size_t kPrefetchAhead = 8;  // particles
 }  // namespace
 
 // The force phase, per particle in one parallel pass: the contact force and moment summed in
@@ -136,6 +155,7 @@ void Simulation::gather_damp_kick(bool kick) {
       DampingWork sum;
       const std::size_t end = std::min(n, (b + 1) * kParticleBlock);
       for (std::size_t p = b * kParticleBlock; p < end; ++p) {
+        if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);  // same block: same thread
         Vec3 f, m;
         sum_contact_forces(p, f, m);
         const Vec3 force = f + g * mass[p];
