@@ -64,8 +64,11 @@ struct MinimumImage {
   static S one(const S& d, const S& L, const S& half) {
     return select(d > half, d - L, select(d < -half, d + L, d));
   }
-  Vec3 operator()(const Vec3& d) const {
-    return {one(d.x, L.x, half.x), one(d.y, L.y, half.y), one(d.z, L.z, half.z)};
+  // V: Vec3, or W 3-vectors (VecPack<W>).
+  template <class V>
+  V operator()(const V& d) const {
+    using S = ScalarOf<V>;
+    return {one(d.x, S(L.x), S(half.x)), one(d.y, S(L.y), S(half.y)), one(d.z, S(L.z), S(half.z))};
   }
 };
 
@@ -82,11 +85,16 @@ struct PeriodicWrap {
       L[a] = b.periodic[a] ? b.length(a) : 0.0;
     }
   }
-  static double one(double x, double lo, double hi, double L) {
+  template <class S>
+  static S one(const S& x, const S& lo, const S& hi, const S& L) {
     return select(x >= hi, x - L, select(x < lo, x + L, x));
   }
-  Vec3 operator()(const Vec3& p) const {
-    return {one(p.x, lo.x, hi.x, L.x), one(p.y, lo.y, hi.y, L.y), one(p.z, lo.z, hi.z, L.z)};
+  // V: Vec3, or W 3-vectors (VecPack<W>).
+  template <class V>
+  V operator()(const V& p) const {
+    using S = ScalarOf<V>;
+    return {one(p.x, S(lo.x), S(hi.x), S(L.x)), one(p.y, S(lo.y), S(hi.y), S(L.y)),
+            one(p.z, S(lo.z), S(hi.z), S(L.z))};
   }
 };
 

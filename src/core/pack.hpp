@@ -294,6 +294,43 @@ template <int W>
 [[gnu::always_inline]] inline Pack<W> load(const double* a) {
   return Pack<W>::from_lanes([&](int l) { return a[l]; });
 }
+// W consecutive 3-vectors a[0..W-1] as W lanes (a transposing load), and back.
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are arrays of doubles");
+template <int W>
+[[gnu::always_inline]] inline VecPack<W> load_vecs(const Vec3* a) {
+#if defined(GRANLAB_PACK_X86) && defined(__AVX__)
+  if constexpr (W == 4) {  // 3 loads, 6 shuffles: [x0 y0 z0 x1] [y1 z1 x2 y2] [z2 x3 y3 z3]
+    const double* d = &a[0].x;
+    const __m256d r0 = _mm256_loadu_pd(d), r1 = _mm256_loadu_pd(d + 4), r2 = _mm256_loadu_pd(d + 8);
+    const __m256d u = _mm256_blend_pd(r0, r1, 0b1100);           // x0 y0 x2 y2
+    const __m256d v = _mm256_permute2f128_pd(r0, r2, 0x21);      // z0 x1 z2 x3
+    const __m256d w = _mm256_blend_pd(r1, r2, 0b1100);           // y1 z1 y3 z3
+    using D = pack_detail::D<4>;
+    return {Pack<4>((D)_mm256_shuffle_pd(u, v, 0b1010)), Pack<4>((D)_mm256_shuffle_pd(u, w, 0b0101)),
+            Pack<4>((D)_mm256_shuffle_pd(v, w, 0b1010))};
+  }
+#endif
+  return {Pack<W>::from_lanes([&](int l) { return a[l].x; }),
+          Pack<W>::from_lanes([&](int l) { return a[l].y; }),
+          Pack<W>::from_lanes([&](int l) { return a[l].z; })};
+}
+template <int W>
+[[gnu::always_inline]] inline void store_vecs(Vec3* a, const VecPack<W>& p) {
+#if defined(GRANLAB_PACK_X86) && defined(__AVX__)
+  if constexpr (W == 4) {  // the inverse of load_vecs
+    const __m256d X = (__m256d)p.x.v, Y = (__m256d)p.y.v, Z = (__m256d)p.z.v;
+    const __m256d u = _mm256_shuffle_pd(X, Y, 0b0000);  // x0 y0 x2 y2
+    const __m256d v = _mm256_shuffle_pd(Z, X, 0b1010);  // z0 x1 z2 x3
+    const __m256d w = _mm256_shuffle_pd(Y, Z, 0b1111);  // y1 z1 y3 z3
+    double* d = &a[0].x;
+    _mm256_storeu_pd(d, _mm256_permute2f128_pd(u, v, 0x20));
+    _mm256_storeu_pd(d + 4, _mm256_blend_pd(w, u, 0b1100));
+    _mm256_storeu_pd(d + 8, _mm256_permute2f128_pd(v, w, 0x31));
+    return;
+  }
+#endif
+  for (int l = 0; l < W; ++l) a[l] = {p.x[l], p.y[l], p.z[l]};
+}
 // a[0..W-1] = p (one vector store).
 template <int W>
 [[gnu::always_inline]] inline void store(double* a, const Pack<W>& p) {

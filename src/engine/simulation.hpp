@@ -182,16 +182,19 @@ class Simulation {
   // Non-finite state, or moving more than max_step_fraction of its radius in one step
   // (|v| Δt > frac r, or a surface speed |ω| r Δt > frac r).
   bool particle_blown_up(std::size_t i) const {
-    return blown_up(P_.x[i], P_.v[i], P_.w[i], P_.radius[i], cfg_.max_step_fraction, cfg_.dt);
+    return blown_up<double>(P_.x[i], P_.v[i], P_.w[i], P_.radius[i], cfg_.max_step_fraction,
+                            cfg_.dt);
   }
   // The same test on a particle's values, without branches: position x [m], velocity v [m/s],
   // spin w [rad/s], radius r [m]; frac = max_step_fraction, Δt [s]. (A comparison with NaN is
   // false, so a non-finite v or ω fails its speed test; x − x = 0 only for a finite x.)
-  static bool blown_up(const Vec3& x, const Vec3& v, const Vec3& w, double r, double frac,
-                       double dt) {
-    const double lim = frac * r / dt;
-    const bool finite_x = (x.x - x.x == 0.0) & (x.y - x.y == 0.0) & (x.z - x.z == 0.0);
-    return !(finite_x & (norm2(v) <= lim * lim) & (norm2(w) * r * r <= lim * lim));
+  // On a lane type S: double for one particle, Pack<W> for W (each lane as one).
+  template <class S>
+  static MaskOf<S> blown_up(const VecOf<S>& x, const VecOf<S>& v, const VecOf<S>& w, const S& r,
+                            double frac, double dt) {
+    const S lim = S(frac) * r / S(dt);
+    const MaskOf<S> finite_x = (x.x - x.x == S(0.0)) && (x.y - x.y == S(0.0)) && (x.z - x.z == S(0.0));
+    return !(finite_x && (norm2(v) <= lim * lim) && (norm2(w) * r * r <= lim * lim));
   }
   void report_overlap_blow_up() const;
   // Contact geometry, each formula written once (simulation.cpp): pair k's separation x_i − x_j

@@ -3,7 +3,9 @@
 #include "core/parallel.hpp"
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "core/pack.hpp"
 #include "engine/simulation.hpp"
 #include "integration/local_damping.hpp"
 #include "integration/velocity_verlet.hpp"
@@ -32,10 +34,35 @@ void Simulation::step_once() {
   clock.lap(&PhaseTimes::book_keeping);
 }
 
+namespace {
+// Particle i's values (S = double), or those of particles i .. i + W − 1 as W lanes
+// (S = Pack<W>), and back.
+template <class S>
+[[gnu::always_inline]] inline VecOf<S> vecs_at(const Vec3* a) {
+  if constexpr (std::is_same_v<S, double>) return *a;
+  else return load_vecs<S::width>(a);
+}
+template <class S>
+[[gnu::always_inline]] inline S values_at(const double* a) {
+  if constexpr (std::is_same_v<S, double>) return *a;
+  else return load<S::width>(a);
+}
+template <class S>
+[[gnu::always_inline]] inline void put_vecs(Vec3* a, const VecOf<S>& v) {
+  if constexpr (std::is_same_v<S, double>) *a = v;
+  else store_vecs<S::width>(a, v);
+}
+template <class V>
+[[gnu::always_inline]] inline auto& component(V& v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
+}  // namespace
+
 // v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2, x += v Δt (wrapped), the blow-up test, the
 // affine following of this step's wall move (move_walls) and the largest displacement since
 // the last neighbour build (for update_neighbours), in one parallel pass
-// (integration::kick_one and drift_one).
+// (integration::kick_one and drift_one), kPackWidth particles at a time on packs (each lane
+// with the bits of one particle), the remainder one by one.
 void Simulation::integrate_first_half(const AffineMap map) {
   const std::size_t n = P_.size();
   const double h = 0.5 * cfg_.dt, dt = cfg_.dt, frac = cfg_.max_step_fraction;
@@ -54,19 +81,41 @@ void Simulation::integrate_first_half(const AffineMap map) {
   const std::vector<Vec3>& reference = tracker_.reference();  // positions at the last build
   const Vec3* x_build = reference.data();
   const bool track = reference.size() == n;
-  int any = 0;
-  double moved2 = 0.0;  // max |x − x_build|² [m²]: a max, so the same at any thread count
   const bool damped = !damping_zero_;  // else F_d = M_d = 0 exactly: not read (same bits)
+  // Particles i .. i + width(S) − 1: whether one blew up; their largest |x − x_build|² [m²]
+  // raises moved2 (a max, so the same at any thread count and pack width).
+  auto advance = [&]<class S>(std::size_t i, double& moved2) -> bool {
+    using V = VecOf<S>;
+    V vi = vecs_at<S>(v + i), wi = vecs_at<S>(w + i), xi = vecs_at<S>(x + i);
+    const V f = damped ? vecs_at<S>(F + i) + vecs_at<S>(Fd + i) : vecs_at<S>(F + i);
+    const V m = damped ? vecs_at<S>(M + i) + vecs_at<S>(Md + i) : vecs_at<S>(M + i);
+    integration::kick_one(vi, wi, f, m, values_at<S>(im + i), values_at<S>(iI + i), S(h));
+    integration::drift_one(xi, vi, S(dt), wrap);
+    const bool bad = any_lane(blown_up<S>(xi, vi, wi, values_at<S>(r + i), frac, dt));
+    if (map.on) {
+      S& c = component(xi, map.axis);
+      c = S(map.lo1) + (c - S(map.lo0)) * S(map.scale);
+    }
+    put_vecs<S>(x + i, xi);
+    put_vecs<S>(v + i, vi);
+    put_vecs<S>(w + i, wi);
+    if (track) {
+      const S d2 = norm2(image(xi - vecs_at<S>(x_build + i)));
+      for (int l = 0; l < Lanes<S>::width; ++l) moved2 = std::max(moved2, lane(d2, l));
+    }
+    return bad;
+  };
+  constexpr std::size_t W = kPackWidth;
+  const std::size_t packs = W > 1 ? n / W : 0;
+  int any = 0;
+  double moved2 = 0.0;  // max |x − x_build|² [m²]
 #pragma omp parallel for schedule(static) reduction(| : any) reduction(max : moved2) \
     if (n >= parallel_min_items())
-  for (std::size_t i = 0; i < n; ++i) {
-    integration::kick_one(v[i], w[i], damped ? F[i] + Fd[i] : F[i], damped ? M[i] + Md[i] : M[i],
-                          im[i], iI[i], h);
-    integration::drift_one(x[i], v[i], dt, wrap);
-    any |= blown_up(x[i], v[i], w[i], r[i], frac, dt) ? 1 : 0;
-    if (map.on) x[i][map.axis] = map.lo1 + (x[i][map.axis] - map.lo0) * map.scale;
-    if (track) moved2 = std::max(moved2, norm2(image(x[i] - x_build[i])));
+  for (std::size_t q = 0; q < packs; ++q) {
+    if constexpr (W > 1) any |= advance.template operator()<Pack<W>>(q * W, moved2) ? 1 : 0;
   }
+  for (std::size_t i = packs * W; i < n; ++i)
+    any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
   if (any) check_blow_up_particles();  // finds the worst particle and throws
   moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
 }

@@ -11,15 +11,19 @@
 namespace granlab::integration {
 
 // One particle: v += F / m · h and ω += M / I · h (F, M including any damping) [SI]. The
-// engine's fused per-particle passes (engine/step.cpp) go through these two.
-inline void kick_one(Vec3& v, Vec3& w, const Vec3& force, const Vec3& torque, double inv_mass,
-                     double inv_inertia, double h) {
+// engine's fused per-particle passes (engine/step.cpp) go through these two. Written on a lane
+// type (core/lanes.hpp): V = Vec3 and S = double for one particle, or VecPack<W> and Pack<W>
+// for W particles at once, each lane with the bits of one.
+template <class V, class S>
+inline void kick_one(V& v, V& w, const V& force, const V& torque, const S& inv_mass,
+                     const S& inv_inertia, const S& h) {
   v += force * (inv_mass * h);
   w += torque * (inv_inertia * h);
 }
 
 // One particle: x += v Δt, wrapped into the box on periodic axes (wrap: PeriodicWrap of the box).
-inline void drift_one(Vec3& x, const Vec3& v, double dt, const PeriodicWrap& wrap) {
+template <class V, class S>
+inline void drift_one(V& x, const V& v, const S& dt, const PeriodicWrap& wrap) {
   x = wrap(x + v * dt);
 }
 

@@ -61,6 +61,33 @@ void expect_primitives_match_the_scalar_operations() {
 
 TEST(Pack, PrimitivesMatchTheScalarOperations4) { expect_primitives_match_the_scalar_operations<4>(); }
 TEST(Pack, PrimitivesMatchTheScalarOperations8) { expect_primitives_match_the_scalar_operations<8>(); }
+// load_vecs / store_vecs: W consecutive Vec3 as lanes x, y, z and back, every value in place
+// (the AVX path transposes with shuffles; the fallback lane by lane).
+template <int W>
+void expect_vecs_round_trip() {
+  Vec3 a[W + 2], b[W + 2];
+  for (int k = 0; k < W + 2; ++k) {
+    a[k] = {1.0 + 3 * k, 2.0 + 3 * k, 3.0 + 3 * k};
+    b[k] = {-1.0, -1.0, -1.0};
+  }
+  for (int o = 0; o < 2; ++o) {  // at two alignments
+    const VecPack<W> p = load_vecs<W>(a + o);
+    for (int l = 0; l < W; ++l) {
+      EXPECT_EQ(p.x[l], a[o + l].x);
+      EXPECT_EQ(p.y[l], a[o + l].y);
+      EXPECT_EQ(p.z[l], a[o + l].z);
+    }
+    store_vecs<W>(b + o, p);
+    for (int k = 0; k < W + 2; ++k) {
+      const bool inside = k >= o && k < o + W;
+      EXPECT_TRUE(same_bits(b[k], inside ? a[k] : Vec3{-1.0, -1.0, -1.0})) << "entry " << k;
+    }
+    for (auto& e : b) e = {-1.0, -1.0, -1.0};
+  }
+}
+TEST(Pack, ConsecutiveVectorsLoadAndStoreAsLanes4) { expect_vecs_round_trip<4>(); }
+TEST(Pack, ConsecutiveVectorsLoadAndStoreAsLanes8) { expect_vecs_round_trip<8>(); }
+
 TEST(Pack, TheBuildsWidthIsOneOfTheTestedOnes) {
   EXPECT_TRUE(kPackWidth == 1 || kPackWidth == 4 || kPackWidth == 8) << kPackWidth;
 }

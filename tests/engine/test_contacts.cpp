@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cstring>
 #include <iterator>
@@ -202,6 +204,30 @@ TEST(Checks, BlowUpNamesTheStepAndParticle) {
     EXPECT_NE(msg.find("step 1"), std::string::npos) << msg;
     EXPECT_NE(msg.find("particle id 17"), std::string::npos) << msg;
   }
+}
+
+// The integration pass tests W particles at a time on packs and the remainder one by one
+// (step.cpp): a blow-up is found in every lane and in the remainder, whatever made it.
+TEST(Checks, BlowUpIsFoundInEveryLaneAndTheRemainder) {
+  testing::Lattice L;
+  const std::size_t n = testing::make_lattice(L).first.size();
+  ASSERT_NE(n % 4, 0u) << "the lattice should leave a remainder after packs of 4";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3}, n - 1})
+    for (int kind = 0; kind < 3; ++kind) {
+      auto [ps, box] = testing::make_lattice(L);
+      if (kind == 0) ps.v[k] = {0.0, -5.0, 0.0};  // too fast
+      if (kind == 1) ps.w[k] = {0.0, 0.0, nan};    // not finite
+      if (kind == 2) ps.v[k] = {0.0, 0.0, std::numeric_limits<double>::infinity()};
+      Simulation sim(std::move(ps), box, testing::lab_config());
+      try {
+        sim.step(3);
+        ADD_FAILURE() << "no blow-up detected at particle " << k << ", kind " << kind;
+      } catch (const Error& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("particle id " + std::to_string(k)), std::string::npos) << msg;
+      }
+    }
 }
 
 }  // namespace

@@ -10,12 +10,17 @@
 #include <random>
 #include <vector>
 
+#include "core/pack.hpp"
 #include "integration/critical_timestep.hpp"
 #include "integration/local_damping.hpp"
 #include "integration/velocity_verlet.hpp"
 
 namespace granlab::integration {
 namespace {
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 // One particle on a spring of stiffness k [N/m] along x, kick–drift–force–kick.
 struct Oscillator {
@@ -118,6 +123,49 @@ TEST(CriticalStep, HandWorkedMinimumOverModes) {
   EXPECT_DOUBLE_EQ(c.dt_crit, 0.05);
   EXPECT_EQ(c.particle, 1u);
   EXPECT_TRUE(c.rotational);
+}
+
+// The engine's integration pass runs W particles at a time on packs (engine/step.cpp): kick and
+// drift on VecPack<W> give each lane the bits of the one-particle functions, including the
+// periodic wrap across both faces and a non-periodic axis.
+template <int W>
+void expect_kick_and_drift_on_packs_match_one_particle() {
+  std::mt19937_64 rng(42 + W);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Box box{{-1, -2, 0}, {1, 2, 3}, {true, true, false}};
+  const PeriodicWrap wrap(box);
+  auto vec = [&](double s) { return Vec3{s * u(rng), s * u(rng), s * u(rng)}; };
+  for (int round = 0; round < 500; ++round) {
+    Vec3 x[W], v[W], w[W], f[W], t[W];
+    double im[W], iI[W];
+    for (int l = 0; l < W; ++l) {
+      x[l] = {0.99 * u(rng), 1.99 * u(rng), 1.5 + 1.4 * u(rng)};
+      v[l] = vec(3.0);
+      w[l] = vec(10.0);
+      f[l] = vec(1e3);
+      t[l] = vec(1e-2);
+      im[l] = 1.0 / (1.0 + u(rng) * u(rng));
+      iI[l] = 1e3 / (1.0 + u(rng) * u(rng));
+    }
+    const double h = 0.05, dt = 0.1;  // moves of up to about 0.3: some lanes cross a face
+    VecPack<W> X = load_vecs<W>(x), V = load_vecs<W>(v), Om = load_vecs<W>(w);
+    kick_one(V, Om, load_vecs<W>(f), load_vecs<W>(t), load<W>(im), load<W>(iI), Pack<W>(h));
+    drift_one(X, V, Pack<W>(dt), wrap);
+    for (int l = 0; l < W; ++l) {
+      kick_one(v[l], w[l], f[l], t[l], im[l], iI[l], h);
+      drift_one(x[l], v[l], dt, wrap);
+      EXPECT_TRUE(same_bits(v[l].x, V.x[l]) && same_bits(v[l].y, V.y[l]) && same_bits(v[l].z, V.z[l]));
+      EXPECT_TRUE(same_bits(w[l].x, Om.x[l]) && same_bits(w[l].y, Om.y[l]) && same_bits(w[l].z, Om.z[l]));
+      EXPECT_TRUE(same_bits(x[l].x, X.x[l]) && same_bits(x[l].y, X.y[l]) && same_bits(x[l].z, X.z[l]))
+          << "round " << round << " lane " << l;
+    }
+  }
+}
+TEST(VelocityVerlet, KickAndDriftOnPacksOf4GiveEachLaneTheBitsOfOneParticle) {
+  expect_kick_and_drift_on_packs_match_one_particle<4>();
+}
+TEST(VelocityVerlet, KickAndDriftOnPacksOf8GiveEachLaneTheBitsOfOneParticle) {
+  expect_kick_and_drift_on_packs_match_one_particle<8>();
 }
 
 }  // namespace
