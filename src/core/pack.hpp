@@ -274,6 +274,17 @@ template <int W, class Index>
 }
 template <int W, class Index>
 [[gnu::always_inline]] inline VecPack<W> gather(const Vec3* a, const Index* idx) {
+#if defined(GRANLAB_PACK_X86) && defined(__AVX__)
+  if constexpr (W == 4) {  // x and y of each vector in one 16-byte load, then two unpacks
+    const __m256d A = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[idx[0]].x)),
+                                           _mm_loadu_pd(&a[idx[2]].x), 1);  // x0 y0 x2 y2
+    const __m256d B = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[idx[1]].x)),
+                                           _mm_loadu_pd(&a[idx[3]].x), 1);  // x1 y1 x3 y3
+    using D = pack_detail::D<4>;
+    return {Pack<4>((D)_mm256_unpacklo_pd(A, B)), Pack<4>((D)_mm256_unpackhi_pd(A, B)),
+            Pack<4>::from_lanes([&](int l) { return a[idx[l]].z; })};
+  }
+#endif
   return {Pack<W>::from_lanes([&](int l) { return a[idx[l]].x; }),
           Pack<W>::from_lanes([&](int l) { return a[idx[l]].y; }),
           Pack<W>::from_lanes([&](int l) { return a[idx[l]].z; })};

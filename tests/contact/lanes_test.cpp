@@ -61,8 +61,8 @@ void expect_primitives_match_the_scalar_operations() {
 
 TEST(Pack, PrimitivesMatchTheScalarOperations4) { expect_primitives_match_the_scalar_operations<4>(); }
 TEST(Pack, PrimitivesMatchTheScalarOperations8) { expect_primitives_match_the_scalar_operations<8>(); }
-// load_vecs / store_vecs: W consecutive Vec3 as lanes x, y, z and back, every value in place
-// (the AVX path transposes with shuffles; the fallback lane by lane).
+// load_vecs / store_vecs: W consecutive Vec3 as lanes x, y, z and back, every value in place,
+// and gather at any indices (the AVX paths transpose with shuffles; the fallbacks lane by lane).
 template <int W>
 void expect_vecs_round_trip() {
   Vec3 a[W + 2], b[W + 2];
@@ -83,6 +83,15 @@ void expect_vecs_round_trip() {
       EXPECT_TRUE(same_bits(b[k], inside ? a[k] : Vec3{-1.0, -1.0, -1.0})) << "entry " << k;
     }
     for (auto& e : b) e = {-1.0, -1.0, -1.0};
+  }
+  // gather: W entries at any indices (the AVX path loads x and y together)
+  std::uint32_t idx[W];
+  for (int l = 0; l < W; ++l) idx[l] = static_cast<std::uint32_t>((5 * l + 3) % (W + 2));
+  const VecPack<W> g = gather<W>(a, idx);
+  for (int l = 0; l < W; ++l) {
+    EXPECT_EQ(g.x[l], a[idx[l]].x);
+    EXPECT_EQ(g.y[l], a[idx[l]].y);
+    EXPECT_EQ(g.z[l], a[idx[l]].z);
   }
 }
 TEST(Pack, ConsecutiveVectorsLoadAndStoreAsLanes4) { expect_vecs_round_trip<4>(); }
