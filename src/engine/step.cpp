@@ -106,13 +106,16 @@ void Simulation::integrate_first_half(const AffineMap map) {
     return bad;
   };
   constexpr std::size_t W = kPackWidth;
-  const std::size_t packs = W > 1 ? n / W : 0;
+  const std::size_t packs = n / W;  // (W = 1: the particles one by one)
   int any = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]
 #pragma omp parallel for schedule(static) reduction(| : any) reduction(max : moved2) \
     if (n >= parallel_min_items())
   for (std::size_t q = 0; q < packs; ++q) {
-    if constexpr (W > 1) any |= advance.template operator()<Pack<W>>(q * W, moved2) ? 1 : 0;
+    if constexpr (W > 1)
+      any |= advance.template operator()<Pack<W>>(q * W, moved2) ? 1 : 0;
+    else
+      any |= advance.template operator()<double>(q, moved2) ? 1 : 0;
   }
   for (std::size_t i = packs * W; i < n; ++i)
     any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
