@@ -201,33 +201,58 @@ void Simulation::gather_damp_kick(bool kick) {
   const double* const inv_mass = P_.inv_mass.data();
   const double* const inv_inertia = P_.inv_inertia.data();
   DampingWork* const work_out = work.data();
+  // Particles p .. p + width(S) − 1 of a block, their contact sums taken: the local damping,
+  // the ledger's terms (added lane by lane, in particle order) and the second half-kick.
+  auto finish = [&]<bool Damped, bool Ledger, class S>(std::size_t p, DampingWork& sum) {
+    using V = VecOf<S>;
+    const V force = vecs_at<S>(force_out + p), m = vecs_at<S>(torque_out + p);
+    const V vp = vecs_at<S>(v + p), wp = vecs_at<S>(w + p);
+    V f_total = force, m_total = m;
+    if constexpr (Damped) {
+      const V fd = integration::local_damping(force, vp, alpha);
+      const V md = integration::local_damping(m, wp, alpha);
+      if constexpr (Ledger) {
+        const S e = S(-0.5) *
+                    (dot(vecs_at<S>(fd_io + p) + fd, vp) + dot(vecs_at<S>(md_io + p) + md, wp)) *
+                    S(dt);
+        for (int l = 0; l < Lanes<S>::width; ++l) sum.dissipated += lane(e, l);
+      }
+      put_vecs<S>(fd_io + p, fd);
+      put_vecs<S>(md_io + p, md);
+      f_total = force + fd;
+      m_total = m + md;
+    }
+    if constexpr (Ledger) {
+      const S e = dot(V{S(g.x), S(g.y), S(g.z)} * values_at<S>(mass + p), vp) * S(dt);
+      for (int l = 0; l < Lanes<S>::width; ++l) sum.gravity += lane(e, l);
+    }
+    if (kick) {
+      V vk = vp, wk = wp;
+      integration::kick_one(vk, wk, f_total, m_total, values_at<S>(inv_mass + p),
+                            values_at<S>(inv_inertia + p), S(h));
+      put_vecs<S>(v + p, vk);
+      put_vecs<S>(w + p, wk);
+    }
+  };
   auto pass = [&]<bool Damped, bool Ledger>() {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::size_t b = 0; b < blocks; ++b) {
       DampingWork sum;
-      const std::size_t end = std::min(n, (b + 1) * kParticleBlock);
-      for (std::size_t p = b * kParticleBlock; p < end; ++p) {
+      const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
+      for (std::size_t p = begin; p < end; ++p) {
         if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);  // same block: same thread
         Vec3 f, m;
         sum_contact_forces(p, f, m);
-        const Vec3 force = f + g * mass[p];
-        force_out[p] = force;
+        force_out[p] = f + g * mass[p];
         torque_out[p] = m;
-        Vec3 f_total = force, m_total = m;
-        const Vec3 vp = v[p], wp = w[p];
-        if constexpr (Damped) {
-          const Vec3 fd = integration::local_damping(force, vp, alpha);
-          const Vec3 md = integration::local_damping(m, wp, alpha);
-          if constexpr (Ledger)
-            sum.dissipated += -0.5 * (dot(fd_io[p] + fd, vp) + dot(md_io[p] + md, wp)) * dt;
-          fd_io[p] = fd;
-          md_io[p] = md;
-          f_total = force + fd;
-          m_total = m + md;
-        }
-        if constexpr (Ledger) sum.gravity += dot(g * mass[p], vp) * dt;
-        if (kick) integration::kick_one(v[p], w[p], f_total, m_total, inv_mass[p], inv_inertia[p], h);
       }
+      // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
+      constexpr std::size_t W = kPackWidth;
+      static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
+      std::size_t p = begin;
+      if constexpr (W > 1)
+        for (; p + W <= end; p += W) finish.template operator()<Damped, Ledger, Pack<W>>(p, sum);
+      for (; p < end; ++p) finish.template operator()<Damped, Ledger, double>(p, sum);
       if constexpr (Ledger) work_out[b] = sum;
     }
   };

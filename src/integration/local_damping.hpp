@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
 namespace granlab::integration {
@@ -14,11 +15,14 @@ namespace granlab::integration {
 // (−x)·(±1) is ∓x exactly), a bit operation; sign(v) by comparisons would be a branch on the
 // sign of a velocity, a coin toss the branch predictor loses half the time (it was a fifth of
 // the lab's force pass). v = 0 (or NaN) keeps the product of the definition, (−α|f|)·0.
-inline double local_damping_one(double f, double v, double alpha) {
-  const double a = alpha * std::abs(f);
-  return v > 0.0 || v < 0.0 ? std::copysign(a, -v) : -a * 0.0;
+// Written on a lane type (core/lanes.hpp): S = double for one particle, Pack<W> for W at once.
+template <class S>
+inline S local_damping_one(const S& f, const S& v, double alpha) {
+  const S a = S(alpha) * lane_abs(f);
+  return select(v > S(0.0) || v < S(0.0), lane_copysign(a, -v), -a * S(0.0));
 }
-inline Vec3 local_damping(const Vec3& f, const Vec3& v, double alpha) {
+template <class V>
+inline V local_damping(const V& f, const V& v, double alpha) {
   return {local_damping_one(f.x, v.x, alpha), local_damping_one(f.y, v.y, alpha),
           local_damping_one(f.z, v.z, alpha)};
 }

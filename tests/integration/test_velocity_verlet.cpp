@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -113,6 +114,33 @@ TEST(LocalDamping, IsTheDefinitionBitForBit) {
         ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(definition(f, -v, alpha)))
             << "f " << f << " v " << -v << " alpha " << alpha;
       }
+}
+
+// On packs (the force phase runs it 4 particles at a time): every lane has the bits of one.
+template <int W>
+void expect_damping_on_packs_matches_one() {
+  const double xs[] = {0.0, -0.0, 1e-310, -1e-310, 0.5, -0.7, 3e150, -7e200,
+                       std::numeric_limits<double>::quiet_NaN(), 1.0, -2.5, 1e-300};
+  constexpr int n = sizeof(xs) / sizeof(xs[0]);
+  for (const double alpha : {0.0, 0.7})
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {
+        const auto f = Pack<W>::from_lanes([&](int l) { return xs[(a + l) % n]; });
+        const auto v = Pack<W>::from_lanes([&](int l) { return xs[(b + 3 * l) % n]; });
+        const VecPack<W> got = local_damping(VecPack<W>{f, -f, f}, VecPack<W>{v, v, -v}, alpha);
+        for (int l = 0; l < W; ++l) {
+          const Vec3 one = local_damping(Vec3{f[l], -f[l], f[l]}, Vec3{v[l], v[l], -v[l]}, alpha);
+          // (a NaN force gives a NaN either way, whose sign the compiler may choose; it ends
+          // the run at the next blow-up test)
+          auto same = [](double p, double q) { return same_bits(p, q) || (p != p && q != q); };
+          ASSERT_TRUE(same(got.x[l], one.x) && same(got.y[l], one.y) && same(got.z[l], one.z))
+              << "f " << f[l] << " v " << v[l] << " alpha " << alpha;
+        }
+      }
+}
+TEST(LocalDamping, OnPacksGivesEachLaneTheBitsOfOneParticle) {
+  expect_damping_on_packs_matches_one<4>();
+  expect_damping_on_packs_matches_one<8>();
 }
 
 TEST(CriticalStep, HandWorkedMinimumOverModes) {
