@@ -64,10 +64,7 @@ struct PairPass {
   }
   // Candidates k .. k+W-1, with the same operations lane by lane.
   Gap<Pack<W>> gaps(std::size_t k) const {
-    const VecPack<W> s = gather<W>(x, ti + k) - gather<W>(x, tj + k);
-    const VecPack<W> d{MinimumImage::one(s.x, Pack<W>(image.L.x), Pack<W>(image.half.x)),
-                       MinimumImage::one(s.y, Pack<W>(image.L.y), Pack<W>(image.half.y)),
-                       MinimumImage::one(s.z, Pack<W>(image.L.z), Pack<W>(image.half.z))};
+    const VecPack<W> d = image(gather<W>(x, ti + k) - gather<W>(x, tj + k));
     const Pack<W> reach = gather<W>(r, ti + k) + gather<W>(r, tj + k);
     const Pack<W> dist2 = norm2(d);
     return {d, dist2, dist2 < reach * reach};

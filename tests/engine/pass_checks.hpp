@@ -1,12 +1,13 @@
 #pragma once
 // For the tests of the engine's pack paths against their one-contact paths (test_pair_pass.cpp,
 // test_wall_pass.cpp): bit-for-bit comparisons (the same bits, not merely equal values: ±0
-// and NaNs count), and what a run of steps covered.
+// and NaNs count), the spheres' random motion, and what a run of steps covered.
 
 #include <bit>
 #include <cstdint>
 #include <cstring>
 #include <algorithm>
+#include <random>
 #include <vector>
 
 #include "contact/law.hpp"
@@ -33,6 +34,18 @@ inline bool same_bits(const contact::Dissipation& a, const contact::Dissipation&
 template <class T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// Random motion of the spheres for a step of dt [s]: velocities and spins kicked at random,
+// positions drifted, so that contacts open, close and slide (no wrap into a box).
+inline void jiggle(std::vector<Vec3>& x, std::vector<Vec3>& v, std::vector<Vec3>& w,
+                   std::mt19937_64& g, double dt) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t q = 0; q < x.size(); ++q) {
+    v[q] += Vec3{u(g), u(g), u(g)} * 2e-4;
+    w[q] += Vec3{u(g), u(g), u(g)} * 4.0;
+    x[q] += v[q] * dt;
+  }
 }
 
 // What a run of steps covered, from the table's active and flags after each step: the most

@@ -70,13 +70,9 @@ struct Cloud {
   }
   // Random motion: the particles drift, so contacts open, close and slide.
   void move(std::mt19937_64& g, double dt) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (std::size_t p = 0; p < x.size(); ++p) {
-      v[p] += Vec3{u(g), u(g), u(g)} * 2e-4;
-      w[p] += Vec3{u(g), u(g), u(g)} * 4.0;
-      x[p] += v[p] * dt;
-      for (int a = 0; a < 3; ++a) x[p][a] = box.wrap(a, x[p][a]);
-    }
+    testing::jiggle(x, v, w, g, dt);
+    for (Vec3& p : x)
+      for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
   }
   template <bool Ledger, bool Dashpots, int W>
   PairPass<W, Ledger, Dashpots> pass(Table<W>& t, double dt) const {

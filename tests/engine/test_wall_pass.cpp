@@ -76,12 +76,7 @@ struct Box6 {
     return a < 0.5 ? rq * (0.8 + 0.5 * b) : L - rq * (0.8 + 0.5 * b);
   }
   void move(std::mt19937_64& g, double dt) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (std::size_t q = 0; q < x.size(); ++q) {
-      v[q] += Vec3{u(g), u(g), u(g)} * 2e-4;
-      w[q] += Vec3{u(g), u(g), u(g)} * 4.0;
-      x[q] += v[q] * dt;
-    }
+    testing::jiggle(x, v, w, g, dt);
     for (int k = 0; k < walls::kWallCount; ++k) position[k] += speed[k] * dt;
   }
   template <int W, bool Ledger>
