@@ -286,7 +286,7 @@ Simulation Simulation::restore(const std::string& path, std::string* label, std:
   sim.warned_dt_ = warned_dt;
   sim.update_box_from_walls();
   sim.rebuild_tables(Simulation::BuildFrame{x_at_build, box_at_build, wall_pos_at_build},
-                     pair_history, wall_history);
+                     PairHistory{pair_history, nullptr, {}}, wall_history);
   return sim;
 }
 

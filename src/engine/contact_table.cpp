@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/parallel.hpp"
+
 namespace granlab::engine {
 
 namespace {
@@ -43,23 +45,20 @@ std::vector<ContactRecord> PairTable::records(std::span<const ParticleId> ids) c
 }
 
 void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const ParticleId> ids,
-                        std::span<const ContactRecord> history) {
+                        const PairHistory& history) {
   const std::size_t n = pairs.size();
   i.resize(n);
   j.resize(n);
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
   for (std::size_t k = 0; k < n; ++k) {
     std::uint32_t a = pairs[k].a, b = pairs[k].b;
     if (ids[a] > ids[b]) std::swap(a, b);  // i is the lower id: physics independent of order
     i[k] = a;
     j[k] = b;
-    keys[k] = {ids[a], ids[b]};
   }
   active.assign(n, 0);
   flags.assign(n, 0);
   params.assign(n, {});
   columns.assign(n);
-  adopt_history(*this, keys, history);
 
   // Incidence lists, each particle's pairs in increasing partner id (a fixed summation order).
   const std::size_t np = ids.size();
@@ -77,6 +76,8 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
     inc[fill[j[k]]++] = (kk << 1) | 1u;
   }
   inc_mid.assign(np, 0);
+  // Each particle's own list: any thread, the same lists.
+#pragma omp parallel for schedule(static) if (np >= parallel_min_items())
   for (std::size_t p = 0; p < np; ++p) {
     auto partner = [&](std::uint32_t e) { return (e & 1u) ? ids[i[e >> 1]] : ids[j[e >> 1]]; };
     const auto first = inc.begin() + inc_start[p], last = inc.begin() + inc_start[p + 1];
@@ -91,6 +92,40 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   act_mid.assign(np, 0);
   act_end.assign(np, 0);
   stale.assign(np, 1);
+
+  if (history.before) {
+    // Every contact of the table before, to the candidate of the same two particles: a lookup
+    // in the short list of its lower-id particle. Each contact writes its own candidate.
+    const PairTable& old = *history.before;
+    const std::span<const std::uint32_t> moved = history.new_index;
+    auto now = [&](std::uint32_t o) { return moved.empty() ? o : moved[o]; };
+    const std::size_t m = old.size();
+#pragma omp parallel for schedule(static) if (m >= parallel_min_items())
+    for (std::size_t ko = 0; ko < m; ++ko) {
+      if (!old.active[ko]) continue;
+      const std::size_t k = find(now(old.i[ko]), now(old.j[ko]), ids);
+      if (k < n) copy_contact(k, old, ko);
+    }
+  } else {
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
+    for (std::size_t k = 0; k < n; ++k) keys[k] = {ids[i[k]], ids[j[k]]};
+    adopt_history(*this, keys, history.records);
+  }
+}
+
+std::size_t PairTable::find(std::uint32_t a, std::uint32_t b, std::span<const ParticleId> ids) const {
+  if (ids[a] > ids[b]) std::swap(a, b);  // a is i, b is j: a's pairs of higher-id partners
+  for (std::uint32_t e = inc_mid[a]; e < inc_start[a + 1]; ++e)
+    if (j[inc[e]] == b) return inc[e];
+  return size();
+}
+
+void PairTable::copy_contact(std::size_t k, const PairTable& from, std::size_t kf) {
+  active[k] = 1;
+  flags[k] = from.flags[kf];
+  set_params(k, from.params[kf]);
+  set_state(k, from.state_of(kf));
+  set_out(k, from.out_of(kf));
 }
 
 void PairTable::refresh_touching(std::size_t p) {

@@ -107,6 +107,17 @@ struct PairColumns {
   }
 };
 
+class PairTable;
+
+// Where the contacts of a rebuilt pair table take their history from: either records sorted by
+// ids (a checkpoint), or the table before the rebuild, `before`, whose particle of index o is
+// now at index new_index[o] (empty: the particles kept their order).
+struct PairHistory {
+  std::span<const ContactRecord> records;
+  const PairTable* before = nullptr;
+  std::span<const std::uint32_t> new_index;
+};
+
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
 // the normal points from j to i (docs/contact-model.md, "Kinematics").
 class PairTable {
@@ -116,9 +127,12 @@ class PairTable {
   // The active contacts as records sorted by (id_a, id_b).
   std::vector<ContactRecord> records(std::span<const ParticleId> ids) const;
   // Replace the candidates by `pairs` (indices into the current particle order) and give each
-  // candidate whose ids match a record that record's history (records must be sorted).
+  // candidate whose particles are those of a contact of `history` that contact's history
+  // (params, state, last forces, flags; the same values either way).
   void rebuild(std::span<const neighbour::Pair> pairs, std::span<const ParticleId> ids,
-               std::span<const ContactRecord> history);
+               const PairHistory& history);
+  // The candidate joining particle indices a and b (either order), or size() if none.
+  std::size_t find(std::uint32_t a, std::uint32_t b, std::span<const ParticleId> ids) const;
 
   std::vector<std::uint32_t> i, j;             // particle indices
   std::vector<std::uint8_t> active;            // touching at the last evaluation
@@ -148,6 +162,9 @@ class PairTable {
   std::vector<std::uint32_t> act, act_mid, act_end;
   std::vector<std::uint8_t> stale;
   void refresh_touching(std::size_t p);
+
+ private:
+  void copy_contact(std::size_t k, const PairTable& from, std::size_t kf);
 };
 
 // Sphere–wall contacts, sorted by (particle id, wall). The normal is the wall's inward normal.

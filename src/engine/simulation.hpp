@@ -173,7 +173,7 @@ class Simulation {
     Box box;
     std::array<double, walls::kWallCount> wall_pos;
   };
-  void rebuild_tables(const BuildFrame& at, const std::vector<ContactRecord>& pair_history,
+  void rebuild_tables(const BuildFrame& at, const PairHistory& pair_history,
                       const std::vector<ContactRecord>& wall_history);
   template <bool Ledger, bool Dashpots> void evaluate_pairs(double dt_eval);  // forces.cpp
   template <bool Ledger> void evaluate_walls(double dt_eval);

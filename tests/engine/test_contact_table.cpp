@@ -1,0 +1,216 @@
+// The pair table's rebuild: each contact's history goes to the new candidate of the same two
+// particles, whether it comes from the table before the rebuild (the particles re-sorted or
+// not) or from the records of a checkpoint, and the incidence lists keep their fixed order.
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <set>
+#include <cstring>
+
+#include "core/parallel.hpp"
+#include "engine/contact_table.hpp"
+
+namespace granlab::engine {
+namespace {
+
+using neighbour::Pair;
+
+// A contact's values, all different from any other's: its two ids in every field.
+contact::ContactParams params_for(ParticleId a, ParticleId b) {
+  contact::ContactParams p;
+  const double s = static_cast<double>(a) * 1000.0 + static_cast<double>(b);
+  p.r_bar = s + 0.1;
+  p.R = s + 0.2;
+  p.K_n = s + 0.3;
+  p.K_s = s + 0.4;
+  p.K_r = s + 0.5;
+  p.K_t = s + 0.6;
+  p.mu = s + 0.7;
+  p.roll_cap_per_Fn = s + 0.8;
+  p.twist_cap_per_Fn = s + 0.9;
+  p.c_n = s + 1.1;
+  return p;
+}
+contact::ContactState state_for(ParticleId a, ParticleId b) {
+  const double s = static_cast<double>(a) * 1000.0 + static_cast<double>(b);
+  return {{s, -s, 2 * s}, {3 * s, s + 1, -s - 1}, -4 * s, {0.6, 0.0, 0.8}};
+}
+ContactForces forces_for(ParticleId a, ParticleId b) {
+  const double s = static_cast<double>(a) * 1000.0 + static_cast<double>(b);
+  return {{s + 0.5, 0, 1}, {0, s + 0.25, 2}, {3, 0, s + 0.125}};
+}
+std::uint8_t flags_for(ParticleId a, ParticleId b) { return static_cast<std::uint8_t>((a + b) % 8); }
+
+// The candidates among `count` particles: every pair (a, b) with a < b and a + b not a
+// multiple of 3, in the (a, b) order of a pair search.
+std::vector<Pair> candidates(std::uint32_t count) {
+  std::vector<Pair> pairs;
+  for (std::uint32_t a = 0; a < count; ++a)
+    for (std::uint32_t b = a + 1; b < std::min(count, a + 9); ++b)
+      if ((a + b) % 3 != 0) pairs.push_back({a, b});
+  return pairs;
+}
+
+// A table whose contacts are the candidates with (id_i + 2 id_j) % 5 < 2, each with its values.
+PairTable table_with_contacts(const std::vector<Pair>& pairs, const std::vector<ParticleId>& ids) {
+  PairTable t;
+  t.rebuild(pairs, ids, PairHistory{{}, nullptr, {}});
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const ParticleId a = ids[t.i[k]], b = ids[t.j[k]];
+    if ((a + 2 * b) % 5 >= 2) continue;
+    t.active[k] = 1;
+    t.flags[k] = flags_for(a, b);
+    t.set_params(k, params_for(a, b));
+    t.set_state(k, state_for(a, b));
+    t.set_out(k, forces_for(a, b));
+  }
+  return t;
+}
+
+bool same_bits(const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+using IdPairs = std::set<std::pair<ParticleId, ParticleId>>;
+
+// The contacts of table t, by ids.
+IdPairs contacts_of(const PairTable& t, const std::vector<ParticleId>& ids) {
+  IdPairs c;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t.active[k]) c.insert({ids[t.i[k]], ids[t.j[k]]});
+  return c;
+}
+
+// Every candidate of t holds the values of its ids' contact if it is one of `contacts`, and
+// none otherwise.
+void expect_history_by_ids(const PairTable& t, const std::vector<ParticleId>& ids,
+                           const IdPairs& contacts) {
+  std::size_t carried = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const ParticleId a = ids[t.i[k]], b = ids[t.j[k]];
+    ASSERT_LT(a, b);
+    const bool had = contacts.count({a, b}) == 1;
+    ASSERT_EQ(t.active[k] != 0, had) << a << "-" << b;
+    if (!had) {
+      EXPECT_EQ(t.flags[k], 0);
+      EXPECT_TRUE(same_bits(t.state_of(k), contact::ContactState{}));
+      continue;
+    }
+    ++carried;
+    EXPECT_EQ(t.flags[k], flags_for(a, b));
+    EXPECT_TRUE(same_bits(t.params[k], params_for(a, b)));
+    EXPECT_TRUE(same_bits(t.state_of(k), state_for(a, b)));
+    EXPECT_TRUE(same_bits(t.out_of(k), forces_for(a, b)));
+    EXPECT_EQ(t.columns.hot.get(k).K_n, params_for(a, b).K_n);  // the law's copy of the springs
+  }
+  EXPECT_GT(carried, t.size() / 5);
+}
+
+// The incidence lists of every particle: its pairs by increasing partner id, lower ids first.
+void expect_incidence_in_partner_order(const PairTable& t, const std::vector<ParticleId>& ids) {
+  for (std::size_t p = 0; p + 1 < t.inc_start.size(); ++p) {
+    ParticleId last = 0;
+    bool first = true;
+    for (std::uint32_t e = t.inc_start[p]; e < t.inc_start[p + 1]; ++e) {
+      const std::uint32_t k = t.inc[e];
+      const bool p_is_j = e < t.inc_mid[p];
+      ASSERT_EQ(p_is_j ? t.j[k] : t.i[k], p);
+      const ParticleId partner = ids[p_is_j ? t.i[k] : t.j[k]];
+      if (!first) {
+        EXPECT_LT(last, partner);
+      }
+      last = partner;
+      first = false;
+    }
+  }
+}
+
+class PairTableRebuild : public ::testing::TestWithParam<int> {  // threads
+ protected:
+  void SetUp() override {
+    omp_set_num_threads(GetParam());
+    parallel_min_items() = 0;  // parallel loops even for these few pairs
+  }
+  void TearDown() override {
+    omp_set_num_threads(2);
+    parallel_min_items() = 4096;
+  }
+};
+
+TEST_P(PairTableRebuild, CarriesEachContactToTheCandidateOfItsParticlesAfterAReSort) {
+  constexpr std::uint32_t n = 300;
+  std::vector<ParticleId> ids(n);
+  std::iota(ids.begin(), ids.end(), 0);
+  const std::vector<Pair> pairs = candidates(n);
+  const PairTable before = table_with_contacts(pairs, ids);
+  const IdPairs contacts = contacts_of(before, ids);
+  EXPECT_GT(contacts.size(), pairs.size() / 3);
+
+  // The particles re-sorted: order[k] = the old index of the particle now at k.
+  std::vector<std::uint32_t> order(n), new_index(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::shuffle(order.begin(), order.end(), std::mt19937(7));
+  std::vector<ParticleId> ids_now(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    ids_now[k] = ids[order[k]];
+    new_index[order[k]] = k;
+  }
+  // The same candidates in the new indices, in another order, some lost and some new: the
+  // (a, b) order of the search in the new indices, less the pairs of id sum ≡ 0 (mod 7), plus
+  // pairs that were no candidates.
+  std::vector<Pair> now;
+  for (const Pair& p : pairs) {
+    if ((ids[p.a] + ids[p.b]) % 7 == 0) continue;
+    now.push_back({std::min(new_index[p.a], new_index[p.b]), std::max(new_index[p.a], new_index[p.b])});
+  }
+  for (std::uint32_t a = 0; a + 40 < n; a += 13) now.push_back({new_index[a], new_index[a + 40]});
+  std::sort(now.begin(), now.end(), [](const Pair& x, const Pair& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+
+  PairTable carried;
+  carried.rebuild(now, ids_now, PairHistory{{}, &before, new_index});
+  IdPairs kept;  // the contacts whose pair is still a candidate
+  for (const auto& c : contacts)
+    if ((c.first + c.second) % 7 != 0) kept.insert(c);
+  EXPECT_LT(kept.size(), contacts.size());
+  expect_history_by_ids(carried, ids_now, kept);
+  expect_incidence_in_partner_order(carried, ids_now);
+
+  // The same from the records of the table before (a checkpoint): the same table, bit for bit.
+  const std::vector<ContactRecord> records = before.records(ids);
+  PairTable restored;
+  restored.rebuild(now, ids_now, PairHistory{records, nullptr, {}});
+  ASSERT_EQ(restored.size(), carried.size());
+  for (std::size_t k = 0; k < carried.size(); ++k) {
+    EXPECT_EQ(restored.active[k], carried.active[k]);
+    EXPECT_EQ(restored.flags[k], carried.flags[k]);
+    EXPECT_TRUE(same_bits(restored.params[k], carried.params[k]));
+    EXPECT_TRUE(same_bits(restored.state_of(k), carried.state_of(k)));
+    EXPECT_TRUE(same_bits(restored.out_of(k), carried.out_of(k)));
+  }
+  EXPECT_EQ(restored.inc, carried.inc);
+  EXPECT_EQ(restored.inc_mid, carried.inc_mid);
+}
+
+TEST_P(PairTableRebuild, KeepsEveryContactWhenNothingMoved) {
+  constexpr std::uint32_t n = 120;
+  std::vector<ParticleId> ids(n);
+  for (std::uint32_t k = 0; k < n; ++k) ids[k] = (k * 37) % n;  // memory order ≠ id order
+  const std::vector<Pair> pairs = candidates(n);
+  const PairTable before = table_with_contacts(pairs, ids);
+  PairTable again;
+  again.rebuild(pairs, ids, PairHistory{{}, &before, {}});
+  expect_history_by_ids(again, ids, contacts_of(before, ids));
+  EXPECT_EQ(contacts_of(again, ids).size(), contacts_of(before, ids).size());
+  EXPECT_EQ(again.inc, before.inc);
+  EXPECT_EQ(again.find(again.j[5], again.i[5], ids), 5u);  // either order of the two
+  EXPECT_EQ(again.find(0, 100, ids), again.size());        // no such candidate
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, PairTableRebuild, ::testing::Values(1, 2));
+
+}  // namespace
+}  // namespace granlab::engine
