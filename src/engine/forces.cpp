@@ -23,9 +23,6 @@ namespace granlab::engine {
 namespace {
 // Inside a parallel region: this thread's contiguous share [begin, end) of n independent
 // items (any split gives the same bits).
-struct Share {
-  std::size_t begin, end;
-};
 Share this_threads_share(std::size_t n) {
   const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
   const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
@@ -50,16 +47,23 @@ void Simulation::evaluate_pairs(double dt_eval) {
   if constexpr (Ledger) sums.assign(blocks, contact::Dissipation{});
   contact::Dissipation* const sums_out = sums.data();
   int bad = 0;
-#pragma omp parallel reduction(| : bad) if (n >= parallel_min_items())
+  const bool parallel = n >= parallel_min_items();
+  ThreadSplit& split = pair_split_;  // whole blocks per thread, balanced by busy time
+  if (parallel) split.prepare(omp_get_max_threads());
+#pragma omp parallel reduction(| : bad) if (parallel)
   {
-    const Share share = this_threads_share(blocks);  // of whole blocks
+    const double start = omp_get_wtime();
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+    const Share share = split.share(blocks, threads, me);
     for (std::size_t b = share.begin; b < share.end; ++b) {
       const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
       contact::Dissipation sum{};
       bad |= pair_range<kPackWidth>(pass, begin, end, sum) ? 1 : 0;
       if constexpr (Ledger) sums_out[b] = sum;
     }
+    split.record(threads, me, omp_get_wtime() - start);
   }
+  if (parallel) split.update();
   overlap_blown_ = overlap_blown_ || bad != 0;
 }
 

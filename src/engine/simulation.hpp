@@ -32,6 +32,7 @@
 #include "engine/particles.hpp"
 #include "engine/phase_times.hpp"
 #include "engine/thread_governor.hpp"
+#include "engine/thread_split.hpp"
 #include "integration/critical_timestep.hpp"
 #include "neighbour/displacement.hpp"
 #include "walls/wall.hpp"
@@ -238,6 +239,9 @@ class Simulation {
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of evaluate_pairs
+  // The threads' shares of the pair pass's and the force phase's blocks (not part of the
+  // state: any split gives the same bits).
+  ThreadSplit pair_split_, gather_split_;
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
