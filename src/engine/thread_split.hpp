@@ -39,10 +39,10 @@ class ThreadSplit {
     busy_[me].seconds = seconds;
   }
   // Before a pass with `threads` threads (one thread, outside the region): the busy times are
-  // reset, and the boundaries too if the team size changed.
+  // reset, and the boundaries too if the team size changed. A pass on one thread leaves the
+  // boundaries as they are (none of the threads reports).
   void prepare(int threads) {
-    if (threads <= 1) return;
-    if (static_cast<int>(busy_.size()) != threads) {
+    if (threads > 1 && static_cast<int>(busy_.size()) != threads) {
       busy_.assign(threads, {});
       cut_.clear();
       for (int t = 1; t < threads; ++t) cut_.push_back(static_cast<double>(t) / threads);

@@ -90,12 +90,18 @@ TEST(ThreadSplit, BalancesWorkThatIsNotUniformOverTheBlocks) {
   for (double t : busy) EXPECT_NEAR(t, total / 3, 0.02 * total / 3);
 }
 
-TEST(ThreadSplit, KeepsItsBoundariesWhenAThreadDidNotReportAndResetsForANewTeam) {
+TEST(ThreadSplit, KeepsItsBoundariesWhenAThreadDidNotReportOrOneThreadRanAndResetsForANewTeam) {
   ThreadSplit s;
   auto slow1 = [](std::size_t, int t) { return t == 1 ? 2e-6 : 1e-6; };
   for (int pass = 0; pass < 100; ++pass) run_pass(s, 100, 2, slow1);
   const double cut = s.cuts()[0];
   EXPECT_GT(cut, 0.55);
+  for (int pass = 0; pass < 50; ++pass) {  // passes on one thread (the thread governor's trial)
+    s.prepare(1);
+    s.record(1, 0, 1.0);
+    s.update();
+  }
+  EXPECT_EQ(s.cuts()[0], cut);
   s.prepare(2);
   s.record(2, 0, 1.0);  // thread 1 never reports
   s.update();
