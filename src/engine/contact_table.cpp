@@ -81,7 +81,8 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   for (std::size_t p = 0; p < np; ++p) {
     auto partner = [&](std::uint32_t e) { return (e & 1u) ? ids[i[e >> 1]] : ids[j[e >> 1]]; };
     const auto first = inc.begin() + inc_start[p], last = inc.begin() + inc_start[p + 1];
-    std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return partner(x) < partner(y); });
+    std::sort(first, last,
+              [&](std::uint32_t x, std::uint32_t y) { return partner(x) < partner(y); });
     // Partners of lower id (p is j, bit set) first, then of higher id (p is i).
     std::uint32_t mid = inc_start[p];
     while (mid < inc_start[p + 1] && (inc[mid] & 1u)) ++mid;
@@ -113,7 +114,8 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   }
 }
 
-std::size_t PairTable::find(std::uint32_t a, std::uint32_t b, std::span<const ParticleId> ids) const {
+std::size_t PairTable::find(std::uint32_t a, std::uint32_t b,
+                            std::span<const ParticleId> ids) const {
   if (ids[a] > ids[b]) std::swap(a, b);  // a is i, b is j: a's pairs of higher-id partners
   for (std::uint32_t e = inc_mid[a]; e < inc_start[a + 1]; ++e)
     if (j[inc[e]] == b) return inc[e];

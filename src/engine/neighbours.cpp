@@ -23,7 +23,8 @@ void Simulation::rebuild_neighbours(bool allow_sort, bool sort_now) {
     const auto order = neighbour::morton_order(P_.x, P_.id, box_, 2.0 * r_max + skin_);
     P_.permute(order);
     new_index.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < order.size(); ++k)
+      new_index[order[k]] = static_cast<std::uint32_t>(k);
   }
   std::array<double, walls::kWallCount> wall_pos{};
   for (int q = 0; q < walls::kWallCount; ++q) wall_pos[q] = walls_[q].position;
@@ -49,9 +50,9 @@ void Simulation::rebuild_tables(const BuildFrame& at, const PairHistory& pair_hi
   const std::size_t blocks = (pairs.size() + kReductionBlock - 1) / kReductionBlock;
 #pragma omp parallel for schedule(static) if (pairs.size() >= parallel_min_items())
   for (std::size_t b = 0; b < blocks; ++b) {
-    const auto first = pairs.begin() + static_cast<std::ptrdiff_t>(b * kReductionBlock);
-    std::stable_partition(first, pairs.begin() + static_cast<std::ptrdiff_t>(std::min(pairs.size(), (b + 1) * kReductionBlock)),
-                          overlapping);
+    const std::size_t end = std::min(pairs.size(), (b + 1) * kReductionBlock);
+    std::stable_partition(pairs.begin() + static_cast<std::ptrdiff_t>(b * kReductionBlock),
+                          pairs.begin() + static_cast<std::ptrdiff_t>(end), overlapping);
   }
   pairs_.rebuild(pairs, P_.id, pair_history);
 

@@ -242,29 +242,31 @@ void Simulation::gather_damp_kick(bool kick) {
   auto pass = [&]<bool Damped, bool Ledger>() {
 #pragma omp parallel if (parallel)
     {
-    const double start = omp_get_wtime();
-    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
-    const Share share = split.share(blocks, threads, me);
-    for (std::size_t b = share.begin; b < share.end; ++b) {
-      DampingWork sum;
-      const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
-      for (std::size_t p = begin; p < end; ++p) {
-        if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);  // same block: same thread
-        Vec3 f, m;
-        sum_contact_forces(p, f, m);
-        force_out[p] = f + g * mass[p];
-        torque_out[p] = m;
+      const double start = omp_get_wtime();
+      const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+      const Share share = split.share(blocks, threads, me);
+      for (std::size_t b = share.begin; b < share.end; ++b) {
+        DampingWork sum;
+        const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
+        for (std::size_t p = begin; p < end; ++p) {
+          // the same block, so the same thread
+          if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
+          Vec3 f, m;
+          sum_contact_forces(p, f, m);
+          force_out[p] = f + g * mass[p];
+          torque_out[p] = m;
+        }
+        // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
+        constexpr std::size_t W = kPackWidth;
+        static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
+        std::size_t p = begin;
+        if constexpr (W > 1)
+          for (; p + W <= end; p += W)
+            finish.template operator()<Damped, Ledger, Pack<W>>(p, sum);
+        for (; p < end; ++p) finish.template operator()<Damped, Ledger, double>(p, sum);
+        if constexpr (Ledger) work_out[b] = sum;
       }
-      // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
-      constexpr std::size_t W = kPackWidth;
-      static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
-      std::size_t p = begin;
-      if constexpr (W > 1)
-        for (; p + W <= end; p += W) finish.template operator()<Damped, Ledger, Pack<W>>(p, sum);
-      for (; p < end; ++p) finish.template operator()<Damped, Ledger, double>(p, sum);
-      if constexpr (Ledger) work_out[b] = sum;
-    }
-    split.record(threads, me, omp_get_wtime() - start);
+      split.record(threads, me, omp_get_wtime() - start);
     }
   };
   // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the

@@ -43,7 +43,9 @@ ContactForces forces_for(ParticleId a, ParticleId b) {
   const double s = static_cast<double>(a) * 1000.0 + static_cast<double>(b);
   return {{s + 0.5, 0, 1}, {0, s + 0.25, 2}, {3, 0, s + 0.125}};
 }
-std::uint8_t flags_for(ParticleId a, ParticleId b) { return static_cast<std::uint8_t>((a + b) % 8); }
+std::uint8_t flags_for(ParticleId a, ParticleId b) {
+  return static_cast<std::uint8_t>((a + b) % 8);
+}
 
 // The candidates among `count` particles: every pair (a, b) with a < b and a + b not a
 // multiple of 3, in the (a, b) order of a pair search.
@@ -163,7 +165,8 @@ TEST_P(PairTableRebuild, CarriesEachContactToTheCandidateOfItsParticlesAfterAReS
   std::vector<Pair> now;
   for (const Pair& p : pairs) {
     if ((ids[p.a] + ids[p.b]) % 7 == 0) continue;
-    now.push_back({std::min(new_index[p.a], new_index[p.b]), std::max(new_index[p.a], new_index[p.b])});
+    const std::uint32_t a = new_index[p.a], b = new_index[p.b];
+    now.push_back({std::min(a, b), std::max(a, b)});
   }
   for (std::uint32_t a = 0; a + 40 < n; a += 13) now.push_back({new_index[a], new_index[a + 40]});
   std::sort(now.begin(), now.end(), [](const Pair& x, const Pair& y) {
