@@ -46,25 +46,18 @@ void Simulation::evaluate_pairs(double dt_eval) {
   std::vector<contact::Dissipation>& sums = pair_dissipation_blocks_;
   if constexpr (Ledger) sums.assign(blocks, contact::Dissipation{});
   contact::Dissipation* const sums_out = sums.data();
-  int bad = 0;
-  const bool parallel = n >= parallel_min_items();
-  ThreadSplit& split = pair_split_;  // whole blocks per thread, balanced by busy time
-  if (parallel) split.prepare(omp_get_max_threads());
-#pragma omp parallel reduction(| : bad) if (parallel)
-  {
-    const double start = omp_get_wtime();
-    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
-    const Share share = split.share(blocks, threads, me);
+  // Whole blocks per thread, balanced by busy time (thread_split.hpp).
+  const bool bad = pair_split_.run(blocks, n >= parallel_min_items(), [&](const Share share) {
+    bool over = false;
     for (std::size_t b = share.begin; b < share.end; ++b) {
       const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
       contact::Dissipation sum{};
-      bad |= pair_range<kPackWidth>(pass, begin, end, sum) ? 1 : 0;
+      over = pair_range<kPackWidth>(pass, begin, end, sum) || over;
       if constexpr (Ledger) sums_out[b] = sum;
     }
-    split.record(threads, me, omp_get_wtime() - start);
-  }
-  if (parallel) split.update();
-  overlap_blown_ = overlap_blown_ || bad != 0;
+    return over;
+  });
+  overlap_blown_ = overlap_blown_ || bad;
 }
 
 template <bool Ledger>

@@ -1,8 +1,6 @@
 // One time step of the engine, as named phases (velocity Verlet; see simulation.hpp).
 
 #include "core/parallel.hpp"
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -236,15 +234,9 @@ void Simulation::gather_damp_kick(bool kick) {
       put_vecs<S>(w + p, wk);
     }
   };
-  const bool parallel = n >= parallel_min_items();
-  ThreadSplit& split = gather_split_;  // whole blocks per thread, balanced by busy time
-  if (parallel) split.prepare(omp_get_max_threads());
+  // Whole blocks per thread, balanced by busy time (thread_split.hpp).
   auto pass = [&]<bool Damped, bool Ledger>() {
-#pragma omp parallel if (parallel)
-    {
-      const double start = omp_get_wtime();
-      const int threads = omp_get_num_threads(), me = omp_get_thread_num();
-      const Share share = split.share(blocks, threads, me);
+    gather_split_.run(blocks, n >= parallel_min_items(), [&](const Share share) {
       for (std::size_t b = share.begin; b < share.end; ++b) {
         DampingWork sum;
         const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
@@ -266,8 +258,8 @@ void Simulation::gather_damp_kick(bool kick) {
         for (; p < end; ++p) finish.template operator()<Damped, Ledger, double>(p, sum);
         if constexpr (Ledger) work_out[b] = sum;
       }
-      split.record(threads, me, omp_get_wtime() - start);
-    }
+      return false;
+    });
   };
   // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the
   // ledger's trapezoid takes the old terms' half); from then on the terms are skipped.
@@ -276,7 +268,6 @@ void Simulation::gather_damp_kick(bool kick) {
     damped ? pass.template operator()<true, true>() : pass.template operator()<false, true>();
   else
     damped ? pass.template operator()<true, false>() : pass.template operator()<false, false>();
-  if (parallel) split.update();
   damping_zero_ = alpha == 0.0;
   sum_wall_forces();
   if (cfg_.ledger && step_ > 0) {  // the setup evaluation moves nothing
