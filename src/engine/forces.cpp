@@ -3,8 +3,6 @@
 // independent (parallel, any schedule); the per-particle sums are taken afterwards in a fixed
 // order (step.cpp).
 
-#include <omp.h>
-
 #include <algorithm>
 
 #include "core/parallel.hpp"
@@ -19,16 +17,6 @@
 #include "engine/simulation.hpp"
 
 namespace granlab::engine {
-
-namespace {
-// Inside a parallel region: this thread's contiguous share [begin, end) of n independent
-// items (any split gives the same bits).
-Share this_threads_share(std::size_t n) {
-  const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-  const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-  return {n * me / threads, n * (me + 1) / threads};
-}
-}  // namespace
 
 template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
@@ -78,15 +66,17 @@ void Simulation::evaluate_walls(double dt_eval) {
     pass.velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
   }
   // A wall contact is a whole evaluation of the law, so a few hundred of them are worth
-  // sharing (a lab sample of 10,000 spheres has about 3000 candidates).
+  // sharing (a lab sample of 10,000 spheres has about 3000 candidates). The touching ones are
+  // those of the particles against the walls, unevenly spread over the table: the threads'
+  // ranges of blocks of kPackWidth candidates follow their busy times (thread_split.hpp).
   constexpr std::size_t kShareFrom = 512;
-  int bad = 0;
-#pragma omp parallel reduction(| : bad) if (n >= std::min(kShareFrom, parallel_min_items()))
-  {
-    const Share share = this_threads_share(n);
-    bad |= wall_range(pass, share.begin, share.end) ? 1 : 0;
-  }
-  overlap_blown_ = overlap_blown_ || bad != 0;
+  constexpr std::size_t W = kPackWidth;
+  const std::size_t blocks = (n + W - 1) / W;
+  const bool parallel = n >= std::min(kShareFrom, parallel_min_items());
+  const bool bad = wall_split_.run(blocks, parallel, [&](const Share share) {
+    return wall_range(pass, share.begin * W, std::min(n, share.end * W));
+  });
+  overlap_blown_ = overlap_blown_ || bad;
 }
 
 template void Simulation::evaluate_pairs<true, true>(double);

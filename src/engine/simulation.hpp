@@ -239,9 +239,9 @@ class Simulation {
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of evaluate_pairs
-  // The threads' shares of the pair pass's and the force phase's blocks (not part of the
-  // state: any split gives the same bits).
-  ThreadSplit pair_split_, gather_split_;
+  // The threads' shares of the blocks of the pair pass, the wall pass and the force phase
+  // (not part of the state: any split gives the same bits).
+  ThreadSplit pair_split_, gather_split_, wall_split_;
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)
