@@ -36,6 +36,28 @@ struct Gap {
   MaskOf<S> touching;
 };
 
+// sum += the lanes of `on` of q, mechanism by mechanism in lane order (the ledger's order, as
+// the contacts one by one). The lanes that dissipated nothing by a mechanism (±0; for all but
+// sliding nearly every lane, nearly every step) are skipped, which leaves the sum's bits as
+// they are: it starts at +0 and so is never −0, and adding ±0 to it changes nothing.
+template <int W>
+[[gnu::always_inline]] inline void add_in_lane_order(contact::Dissipation& sum,
+                                                     const contact::BasicDissipation<Pack<W>>& q,
+                                                     const Mask<W>& on) {
+  auto add = [&](double& total, const Pack<W>& v) {
+    const Mask<W> some = on && !(v == 0.0);
+    if (!any_lane(some)) return;
+    double t = total;
+    for (int l = 0; l < W; ++l)
+      if (some[l]) t += lane(v, l);
+    total = t;
+  };
+  add(sum.D_s, q.D_s);
+  add(sum.D_r, q.D_r);
+  add(sum.D_t, q.D_t);
+  add(sum.D_visc, q.D_visc);
+}
+
 // The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
 // cannot then alias the vectors' own bookkeeping), with the model and the step. W: the width
 // of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
@@ -145,9 +167,7 @@ struct PairPass {
     const Mask<W> sliding = res.sliding && on, rolling = res.rolling && on,
                   twisting = res.twisting && on;
     for (int l = 0; l < W; ++l) flags[k + l] = flags_of(sliding[l], rolling[l], twisting[l]);
-    if constexpr (Ledger)
-      for (int l = 0; l < W; ++l)
-        if (on[l]) dissipated += contact::dissipation_lane(res.dissipated, l);
+    if constexpr (Ledger) add_in_lane_order(dissipated, res.dissipated, on);
     return any_lane(on && m.u_n > max_overlap_fraction * select(rj < ri, rj, ri));  // as std::min
   }
 };
