@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 
 #include "contact/law.hpp"
 #include "contact/motion.hpp"
@@ -28,13 +29,28 @@ inline std::uint8_t flags_of(bool sliding, bool rolling, bool twisting) {
 }
 
 // The gap of one candidate (S = double) or of W consecutive ones (S = Pack<W>): separation d
-// from j to i (minimum image), |d|², and whether the spheres overlap.
+// from j to i (minimum image), |d|², whether the spheres overlap, and their radii.
 template <class S>
 struct Gap {
   VecOf<S> d;
   S dist2;
   MaskOf<S> touching;
+  S r_i, r_j;  // [m]
 };
+
+// Lane truth values as bytes 0 or 1, four lanes at a time: kLaneBytes[b][l] = bit l of b. The
+// pair table's per-entry bytes (active, flags) are read and written through it a block at a
+// time, in array order (the same on any byte order).
+inline constexpr std::uint8_t kLaneBytes[16][4] = {
+    {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 1, 0, 0}, {0, 0, 1, 0}, {1, 0, 1, 0},
+    {0, 1, 1, 0}, {1, 1, 1, 0}, {0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {1, 1, 0, 1},
+    {0, 0, 1, 1}, {1, 0, 1, 1}, {0, 1, 1, 1}, {1, 1, 1, 1}};
+// Bytes l of the 4-byte word of lanes b: bit l of b.
+inline std::uint32_t lane_word(int b) {
+  std::uint32_t w;
+  std::memcpy(&w, kLaneBytes[b & 15], 4);
+  return w;
+}
 
 // sum += the lanes of `on` of q, mechanism by mechanism in lane order (the ledger's order, as
 // the contacts one by one). The lanes that dissipated nothing by a mechanism (±0; for all but
@@ -82,14 +98,15 @@ struct PairPass {
     const Vec3 d = image(x[i] - x[j]);
     const double reach = r[i] + r[j];
     const double dist2 = norm2(d);  // the cheap test first, no sqrt
-    return {d, dist2, dist2 < reach * reach};
+    return {d, dist2, dist2 < reach * reach, r[i], r[j]};
   }
   // Candidates k .. k+W-1, with the same operations lane by lane.
   Gap<Pack<W>> gaps(std::size_t k) const {
     const VecPack<W> d = image(gather<W>(x, ti + k) - gather<W>(x, tj + k));
-    const Pack<W> reach = gather<W>(r, ti + k) + gather<W>(r, tj + k);
+    const Pack<W> ri = gather<W>(r, ti + k), rj = gather<W>(r, tj + k);
+    const Pack<W> reach = ri + rj;
     const Pack<W> dist2 = norm2(d);
-    return {d, dist2, dist2 < reach * reach};
+    return {d, dist2, dist2 < reach * reach, ri, rj};
   }
 
   // --- contact bookkeeping: a pair that opened or closed since the last step (rare) ---
@@ -109,6 +126,16 @@ struct PairPass {
       columns->hot.set(k, params[k]);  // as PairTable::set_params
       columns->state.set(k, {});
       active[k] = 1;
+    }
+  }
+  // The same for candidates k .. k+W-1: first whether any of them opened or closed, four lanes'
+  // bytes (0 or 1) at a time.
+  void track_block(std::size_t k, const Mask<W>& touching) const {
+    static_assert(W % 4 == 0, "packs of whole groups of four lanes");
+    const int b = touching.bits();
+    for (int l = 0; l < W; l += 4) {
+      if (std::memcmp(active + k + l, kLaneBytes[(b >> l) & 15], 4) == 0) continue;
+      for (int q = l; q < l + 4; ++q) track(k + q, touching[q]);
     }
   }
   // Start fetching what the law will read of the partners j of candidates k .. k+W-1.
@@ -151,7 +178,7 @@ struct PairPass {
   bool pack(std::size_t k, const Gap<Pack<W>>& g, contact::Dissipation& dissipated) const {
     const Mask<W> on = g.touching;
     const std::uint32_t *i = ti + k, *j = tj + k;
-    const Pack<W> ri = gather<W>(r, i), rj = gather<W>(r, j);
+    const Pack<W> ri = g.r_i, rj = g.r_j;
     const auto m = contact::sphere_sphere_motion_touching<Pack<W>>(
         g.d, g.dist2, gather<W>(v, i), gather<W>(w, i), ri, gather<W>(v, j), gather<W>(w, j), rj,
         Pack<W>(dt));
@@ -166,7 +193,14 @@ struct PairPass {
     columns->out.store_where(k, {res.force_i, res.torque_i, res.torque_j}, on);
     const Mask<W> sliding = res.sliding && on, rolling = res.rolling && on,
                   twisting = res.twisting && on;
-    for (int l = 0; l < W; ++l) flags[k + l] = flags_of(sliding[l], rolling[l], twisting[l]);
+    // flags_of, four lanes (bytes) at a time: kSliding = 1, kRolling = 2, kTwisting = 4
+    static_assert(kSliding == 1 && kRolling == 2 && kTwisting == 4 && W % 4 == 0);
+    const int bs = sliding.bits(), br = rolling.bits(), bt = twisting.bits();
+    for (int l = 0; l < W; l += 4) {
+      const std::uint32_t word =
+          lane_word(bs >> l) | lane_word(br >> l) << 1 | lane_word(bt >> l) << 2;
+      std::memcpy(flags + k + l, &word, 4);
+    }
     if constexpr (Ledger) add_in_lane_order(dissipated, res.dissipated, on);
     return any_lane(on && m.u_n > max_overlap_fraction * select(rj < ri, rj, ri));  // as std::min
   }
@@ -189,7 +223,7 @@ bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std
       if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
       if (k + 9 * W <= end) pass.prefetch_gap(k + 8 * W);  // their positions, eight ahead
       const Gap<Pack<W>> g = pass.gaps(k);
-      for (int l = 0; l < W; ++l) pass.track(k + l, g.touching[l]);
+      pass.track_block(k, g.touching);
       if (any_lane(g.touching)) bad = pass.pack(k, g, dissipated) || bad;
     }
   for (; k < end; ++k) {
