@@ -12,12 +12,14 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
 #include "cli/commands.hpp"
+#include "cli/core_latency.hpp"
 #include "cli/omp_wait.hpp"
 #include "core/box.hpp"
 #include "core/error.hpp"
@@ -57,6 +59,19 @@ contact::ModelParams bench_model() {
   return m;
 }
 
+// With two or more threads: the host's cross-core transfer time, measured just before the
+// steps (core_latency.hpp), on stderr — what a two-thread time depends on besides the code.
+void report_core_latency(int threads) {
+  if (threads < 2) return;
+  const std::optional<double> ns = cross_thread_transfer_ns();
+  if (ns)
+    std::fprintf(stderr, "granlab bench: cross-core line transfer %.0f ns (one way, two threads)\n",
+                 *ns);
+  else
+    std::fprintf(stderr, "granlab bench: cross-core line transfer not measured (no second "
+                         "thread answered)\n");
+}
+
 // The lab benchmark: the shear stage from a saved isotropic state; one BENCH line.
 void run_lab_bench(const BenchOptions& o) {
   lab::LabConfig cfg = o.lab_config.empty()
@@ -65,6 +80,7 @@ void run_lab_bench(const BenchOptions& o) {
   if (o.lab_config.empty()) cfg.shear.strain_rate = 1.667e-4;  // the examples' 10x rate
   prefer_short_spin(o.threads);
   omp_set_num_threads(o.threads);
+  report_core_latency(o.threads);
   const runs::LabBenchResult r = runs::lab_benchmark(cfg, o.lab_state, o.steps);
   const engine::PhaseTimes& t = r.phases;
   const double rows = std::max(0.0, r.loop_s - t.total());
@@ -110,6 +126,7 @@ void run_bench(const BenchOptions& o) {
 
   // As in a run: each stretch with one thread or all, whichever is faster now (the same bits).
   sim.set_thread_governor(o.threads);
+  report_core_latency(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   sim.step(o.steps);
   const auto t1 = std::chrono::steady_clock::now();
