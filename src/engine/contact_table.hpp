@@ -105,6 +105,10 @@ struct PairColumns {
     out.assign(n);
     hot.assign(n);
   }
+  // What one entry takes in the three [bytes].
+  static constexpr std::size_t bytes_per_entry() {
+    return sizeof(double) * (StateValues::count + ForceValues::count + SpringValues::count);
+  }
 };
 
 class PairTable;

@@ -26,7 +26,8 @@ void Simulation::evaluate_pairs(double dt_eval) {
       P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
       t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
       t.params.data(), &t.columns,       cfg_.model,           MinimumImage(box_),
-      dt_eval,         cfg_.max_overlap_fraction,               t.stale.data()};
+      dt_eval,         cfg_.max_overlap_fraction,               t.stale.data(),
+      n * t.columns.bytes_per_entry() > kStreamedColumnsBytes};
   // The table in the ledger's reduction blocks (reduction.hpp); with the ledger, each block's
   // dissipation is summed as its contacts are evaluated, in index order (pair_range): the
   // same bits at any thread count.

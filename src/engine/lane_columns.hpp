@@ -59,6 +59,16 @@ class LaneColumns {
     });
   }
 
+  // Starts fetching the block that holds entry k, a cache line every 64 bytes from its start
+  // (a line it shares with the next block comes with that block's first): ForWrite for values
+  // about to be stored, else for values read once (non-temporal: the caches keep them no
+  // longer than needed, and so keep what is read again).
+  template <bool ForWrite>
+  [[gnu::always_inline]] void prefetch_block(std::size_t k) const {
+    const char* const first = reinterpret_cast<const char*>(blocks_[k / W].v);
+    for (std::size_t at = 0; at < sizeof(Block); at += kLine)
+      __builtin_prefetch(first + at, ForWrite ? 1 : 0, ForWrite ? 3 : 0);
+  }
   double& value(std::size_t k, int f) { return blocks_[k / W].v[f * W + k % W]; }
   double value(std::size_t k, int f) const { return blocks_[k / W].v[f * W + k % W]; }
   // Where value f of entry k is (to prefetch it).
@@ -72,6 +82,7 @@ class LaneColumns {
  private:
   double* row(std::size_t k, int f) { return blocks_[k / W].v + f * W; }
   const double* row(std::size_t k, int f) const { return blocks_[k / W].v + f * W; }
+  static constexpr std::size_t kLine = 64;  // bytes of a cache line
   struct alignas(8 * W) Block {
     double v[Values::count * W]{};
   };

@@ -78,6 +78,12 @@ template <int W>
 // cannot then alias the vectors' own bookkeeping), with the model and the step. W: the width
 // of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
 // contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
+// The size of a pair table's per-step columns above which the pair pass prefetches their rows
+// itself (PairPass::prefetch_rows) [bytes]. Measured on the project's machines, 1 thread:
+// 3 % slower with the 10k packing (8.5 MB of columns, which stay in the cache between steps),
+// 3 % faster with 20k (17 MB), 10 % faster with 40k (34 MB; 14 % at 2 threads).
+inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
+
 template <int W, bool Ledger, bool Dashpots>
 struct PairPass {
   const Vec3 *x, *v, *w;  // particle positions [m], velocities [m/s], spins [rad/s]
@@ -91,6 +97,7 @@ struct PairPass {
   double dt;                    // [s]
   double max_overlap_fraction;  // of the smaller radius: the blow-up limit
   std::uint8_t* stale = nullptr;  // per particle: its touching pairs changed (PairTable::stale)
+  bool stream_rows = false;       // prefetch the table's rows ahead (prefetch_rows)
 
   // --- gap test ---
   Gap<double> gap(std::size_t k) const {
@@ -152,6 +159,16 @@ struct PairPass {
       __builtin_prefetch(&x[tj[k + l]]);
       __builtin_prefetch(&r[tj[k + l]]);
     }
+  }
+  // Start fetching the table's blocks of candidates k .. k+W-1: the history and the springs,
+  // read once, and the outputs, about to be stored. Only when the table is too large to stay
+  // in the cache from one step to the next (stream_rows): the hardware's own prefetching is
+  // then not enough, and without the non-temporal hint these rows would push the particles'
+  // values out of the cache (docs/benchmark.md, "What bounds each case").
+  void prefetch_rows(std::size_t k) const {
+    columns->state.template prefetch_block<false>(k);
+    columns->hot.template prefetch_block<false>(k);
+    columns->out.template prefetch_block<true>(k);
   }
 
   // --- the law (docs/contact-model.md, "The law, in order") ---
@@ -222,6 +239,7 @@ bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std
     for (; k + W <= end; k += W) {
       if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
       if (k + 9 * W <= end) pass.prefetch_gap(k + 8 * W);  // their positions, eight ahead
+      if (pass.stream_rows && k + 9 * W <= end) pass.prefetch_rows(k + 8 * W);  // and rows
       const Gap<Pack<W>> g = pass.gaps(k);
       pass.track_block(k, g.touching);
       if (any_lane(g.touching)) bad = pass.pack(k, g, dissipated) || bad;

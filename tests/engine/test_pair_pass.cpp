@@ -109,8 +109,10 @@ void expect_gaps_match(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n)
   }
 }
 
+// stream_rows: the packed path also prefetches the table's rows itself (as for a table too
+// large for the cache), which must change nothing.
 template <int W, bool Ledger, bool Dashpots>
-void expect_packs_match_one_by_one(std::uint64_t seed) {
+void expect_packs_match_one_by_one(std::uint64_t seed, bool stream_rows = false) {
   Cloud c(seed, Dashpots);
   const std::size_t n = c.ti.size();
   ASSERT_GT(n, 200u);
@@ -123,7 +125,9 @@ void expect_packs_match_one_by_one(std::uint64_t seed) {
     contact::Dissipation d_scalar{}, d_packed{};
     const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n, d_scalar);
     expect_gaps_match(c.pass<Ledger, Dashpots>(packed, dt), n);
-    const bool bad_packed = pair_range(c.pass<Ledger, Dashpots>(packed, dt), 0, n, d_packed);
+    auto packed_pass = c.pass<Ledger, Dashpots>(packed, dt);
+    packed_pass.stream_rows = stream_rows;
+    const bool bad_packed = pair_range(packed_pass, 0, n, d_packed);
     EXPECT_EQ(bad_scalar, bad_packed);
     ASSERT_TRUE(same_bytes(scalar.active, packed.active)) << "step " << step;
     ASSERT_TRUE(same_bytes(scalar.flags, packed.flags)) << "step " << step;
@@ -160,6 +164,12 @@ TEST(PairPass, Packs4MatchOneByOne) { expect_packs_match_one_by_one<4, false, fa
 TEST(PairPass, Packs4MatchOneByOneWithLedgerAndDashpots) { expect_packs_match_one_by_one<4, true, true>(2); }
 TEST(PairPass, Packs8MatchOneByOne) { expect_packs_match_one_by_one<8, false, false>(3); }
 TEST(PairPass, Packs8MatchOneByOneWithLedgerAndDashpots) { expect_packs_match_one_by_one<8, true, true>(4); }
+TEST(PairPass, Packs4MatchOneByOneWithTheRowsPrefetched) {
+  expect_packs_match_one_by_one<4, true, false>(5, true);
+}
+TEST(PairPass, Packs8MatchOneByOneWithTheRowsPrefetched) {
+  expect_packs_match_one_by_one<8, true, false>(6, true);
+}
 TEST(PairPass, ThisBuildsWidthMatchesOneByOne) {
   constexpr int W = kPackWidth > 1 ? kPackWidth : 4;  // (the branch below is formed at W = 1 too)
   if constexpr (kPackWidth > 1) {
