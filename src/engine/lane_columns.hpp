@@ -61,8 +61,8 @@ class LaneColumns {
 
   // Starts fetching the block that holds entry k, a cache line every 64 bytes from its start
   // (a line it shares with the next block comes with that block's first): ForWrite for values
-  // about to be stored, else for values read once (non-temporal: the caches keep them no
-  // longer than needed, and so keep what is read again).
+  // about to be stored, else for values read once (non-temporal: the caches need not keep
+  // them).
   template <bool ForWrite>
   [[gnu::always_inline]] void prefetch_block(std::size_t k) const {
     const char* const first = reinterpret_cast<const char*>(blocks_[k / W].v);

@@ -162,9 +162,8 @@ struct PairPass {
   }
   // Start fetching the table's blocks of candidates k .. k+W-1: the history and the springs,
   // read once, and the outputs, about to be stored. Only when the table is too large to stay
-  // in the cache from one step to the next (stream_rows): the hardware's own prefetching is
-  // then not enough, and without the non-temporal hint these rows would push the particles'
-  // values out of the cache (docs/benchmark.md, "What bounds each case").
+  // in the cache from one step to the next (stream_rows): the hardware's own prefetching does
+  // not keep ahead of the table's streams then (docs/benchmark.md, "What bounds each case").
   void prefetch_rows(std::size_t k) const {
     columns->state.template prefetch_block<false>(k);
     columns->hot.template prefetch_block<false>(k);
