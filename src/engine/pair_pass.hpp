@@ -79,9 +79,10 @@ template <int W>
 // of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
 // contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
 // The size of a pair table's per-step columns above which the pair pass prefetches their rows
-// itself (PairPass::prefetch_rows) [bytes]. Measured on the project's machines, 1 thread:
-// 3 % slower with the 10k packing (8.5 MB of columns, which stay in the cache between steps),
-// 3 % faster with 20k (17 MB), 10 % faster with 40k (34 MB; 14 % at 2 threads).
+// itself (PairPass::prefetch_rows) [bytes]. Measured on the project's machines (medians of
+// alternating runs, docs/benchmark.md): 3 % slower with the 10k packing (8.5 MB of columns,
+// which stay in the cache between steps), 10 % faster with 20k (17 MB), 6 % faster with 40k
+// (34 MB) at 1 thread and 10 % at 2.
 inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 
 template <int W, bool Ledger, bool Dashpots>
