@@ -74,10 +74,6 @@ template <int W>
   add(sum.D_visc, q.D_visc);
 }
 
-// The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
-// cannot then alias the vectors' own bookkeeping), with the model and the step. W: the width
-// of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
-// contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
 // The size of a pair table's per-step columns above which the pair pass prefetches their rows
 // itself (PairPass::prefetch_rows) [bytes]. Measured on the project's machines (medians of
 // alternating runs, docs/benchmark.md): 3 % slower with the 10k packing (8.5 MB of columns,
@@ -85,6 +81,10 @@ template <int W>
 // (34 MB) at 1 thread and 10 % at 2.
 inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 
+// The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
+// cannot then alias the vectors' own bookkeeping), with the model and the step. W: the width
+// of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
+// contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
 template <int W, bool Ledger, bool Dashpots>
 struct PairPass {
   const Vec3 *x, *v, *w;  // particle positions [m], velocities [m/s], spins [rad/s]
@@ -238,8 +238,10 @@ bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std
   if constexpr (W > 1)
     for (; k + W <= end; k += W) {
       if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
-      if (k + 9 * W <= end) pass.prefetch_gap(k + 8 * W);  // their positions, eight ahead
-      if (pass.stream_rows && k + 9 * W <= end) pass.prefetch_rows(k + 8 * W);  // and rows
+      if (k + 9 * W <= end) {
+        pass.prefetch_gap(k + 8 * W);  // their positions, eight ahead
+        if (pass.stream_rows) pass.prefetch_rows(k + 8 * W);  // and the table's rows
+      }
       const Gap<Pack<W>> g = pass.gaps(k);
       pass.track_block(k, g.touching);
       if (any_lane(g.touching)) bad = pass.pack(k, g, dissipated) || bad;
