@@ -14,7 +14,7 @@
 namespace granlab::contact {
 
 // The law's parameters of entries k[0..W-1] (params.hpp): the springs from `springs`
-// (ContactParams, or a hot copy with the same names), the dashpots from `full` when Dashpots
+// (ContactParams, or any struct with the same names), the dashpots from `full` when Dashpots
 // (else left zero: the law without dashpots does not read them).
 template <int W, bool Dashpots, class Springs>
 [[gnu::always_inline]] inline BasicContactParams<Pack<W>> load_params(const Springs* springs,

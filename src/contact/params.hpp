@@ -30,7 +30,7 @@ using ContactParams = BasicContactParams<double>;
 // their limits at every step (for_each_spring_param), the dashpots only when a contact has
 // them (for_each_dashpot_param). r̄ and R are never read by the law (they only derive the
 // others). Each field is given to f as an accessor, field(p) → p.<name>, for any struct that
-// has the names (BasicContactParams<S> of any lane type, or a table's hot copy of the springs).
+// has the names (BasicContactParams<S> of any lane type).
 template <class F>
 [[gnu::always_inline]] inline void for_each_spring_param(F&& f) {
   f([](auto& p) -> auto& { return p.K_n; });
@@ -47,6 +47,45 @@ template <class F>
   f([](auto& p) -> auto& { return p.c_s; });
   f([](auto& p) -> auto& { return p.c_r; });
   f([](auto& p) -> auto& { return p.c_t; });
+}
+
+// The rolling and twisting springs and limits of Table 1 for a disc of radius p.R, given
+// p.K_n, p.K_s and p.mu: those of `rolling` and of `twisting` where the disc has a radius
+// (`disc`); the others stay zero. S: double for one contact, a pack for several (each lane
+// with the bits of the one-contact formula).
+template <class S>
+[[gnu::always_inline]] inline void set_rotational_springs(BasicContactParams<S>& p, const ModelParams& m,
+                                                          const MaskOf<S>& disc, bool rolling,
+                                                          bool twisting) {
+  const S R2 = p.R * p.R;
+  if (rolling) {
+    p.K_r = select(disc, 0.25 * p.K_n * R2, S(0.0));                  // K_r = ¼ K_n R²
+    p.roll_cap_per_Fn = select(disc, 0.25 * m.zeta_c * p.R, S(0.0));  // M_r,max = ζ_c F_n R / 4
+  }
+  if (twisting) {
+    p.K_t = select(disc,
+                   m.equal_stiffness ? 0.25 * p.K_n * R2  // Fig. 19 variant: K_t = K_r
+                                     : 0.5 * p.K_s * R2,  // K_t = ½ K_s R²
+                   S(0.0));
+    p.twist_cap_per_Fn = select(disc, 0.65 * p.mu * p.R, S(0.0));  // M_t,max = 0.65 μ F_n R (Eq. 31)
+  }
+}
+
+// The geometry, springs and limits of a sphere–sphere contact between radii r_i and r_j [m]
+// (Table 1, Eqs. 34–35): r̄, R and the fields of for_each_spring_param; the dashpots stay
+// zero. For one contact (S = double; sphere_sphere_params adds the dashpots) or for a pack:
+// the pair pass derives a pack's springs from the radii it has gathered.
+template <class S>
+[[gnu::always_inline]] inline BasicContactParams<S> sphere_sphere_springs(const ModelParams& m,
+                                                                         const S& r_i, const S& r_j) {
+  BasicContactParams<S> p;
+  p.r_bar = 2.0 * r_i * r_j / (r_i + r_j);  // Eq. 35
+  p.R = m.beta * p.r_bar;                    // Eq. 34
+  p.K_n = 2.0 * p.r_bar * m.E;               // Table 1
+  p.K_s = p.K_n / m.xi;                      // ξ = K_n / K_s
+  p.mu = m.mu;
+  set_rotational_springs(p, m, p.R > 0.0, m.rolling, m.twisting);
+  return p;
 }
 
 // Sphere–sphere contact between radii r_i and r_j [m] (Table 1, Eqs. 34–35).

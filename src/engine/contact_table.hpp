@@ -55,11 +55,10 @@ static_assert(sizeof(ContactRecord) == 2 * 8 + sizeof(contact::ContactParams) +
                                            sizeof(contact::ContactState) + sizeof(ContactForces) + 8,
               "ContactRecord has hidden padding");
 
-// What the pair table keeps value by value (lane_columns.hpp), each list named once:
-// the history (contact::for_each_state_value), the last forces, and the springs and limits
-// the law reads at every step (contact::for_each_spring_param: a hot copy of part of a pair's
-// ContactParams; the rest — r̄, R, the dashpots — is read where a contact forms, is measured,
-// or has dashpots).
+// What the pair table keeps value by value (lane_columns.hpp), each list named once: the
+// history (contact::for_each_state_value) and the last forces. The springs and limits the law
+// reads are not among them: the pair pass derives them from the two radii
+// (contact::sphere_sphere_springs), as when the contact formed.
 struct StateValues {
   template <class S>
   using Of = contact::BasicContactState<S>;
@@ -85,29 +84,18 @@ struct ForceValues {
     f(x.torque_j.z);
   }
 };
-struct SpringValues {
-  template <class S>
-  using Of = contact::BasicContactParams<S>;
-  static constexpr int count = 7;
-  template <class X, class F>
-  [[gnu::always_inline]] static void each(X& x, F&& f) {
-    contact::for_each_spring_param([&](auto field) { f(field(x)); });
-  }
-};
 // The width of the pair table's blocks: that of the engine's packs.
 template <int W>
 struct PairColumns {
   LaneColumns<StateValues, W> state;  // valid while active
   LaneColumns<ForceValues, W> out;    // last evaluation (zero while not active)
-  LaneColumns<SpringValues, W> hot;   // the law's part of params (PairTable::set_params)
   void assign(std::size_t n) {
     state.assign(n);
     out.assign(n);
-    hot.assign(n);
   }
-  // What one entry takes in the three [bytes].
+  // What one entry takes in the two [bytes].
   static constexpr std::size_t bytes_per_entry() {
-    return sizeof(double) * (StateValues::count + ForceValues::count + SpringValues::count);
+    return sizeof(double) * (StateValues::count + ForceValues::count);
   }
 };
 
@@ -141,14 +129,14 @@ class PairTable {
   std::vector<std::uint32_t> i, j;             // particle indices
   std::vector<std::uint8_t> active;            // touching at the last evaluation
   std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
-  std::vector<contact::ContactParams> params;  // valid while active (write with set_params)
-  // The history, the last forces and the law's springs, in blocks of the engine's pack width:
-  // the pair pass streams them (pair_pass.hpp).
+  // Valid while active: sphere_sphere_params of the model and the two radii, the springs of
+  // which the pair pass derives again from the radii (read here by the one-contact law, by
+  // the dashpots and by measurements).
+  std::vector<contact::ContactParams> params;
+  // The history and the last forces, in blocks of the engine's pack width: the pair pass
+  // streams them (pair_pass.hpp).
   PairColumns<kPackWidth> columns;
-  void set_params(std::size_t k, const contact::ContactParams& p) {
-    params[k] = p;
-    columns.hot.set(k, p);
-  }
+  void set_params(std::size_t k, const contact::ContactParams& p) { params[k] = p; }
   contact::ContactState state_of(std::size_t k) const { return columns.state.get(k); }
   void set_state(std::size_t k, const contact::ContactState& s) { columns.state.set(k, s); }
   ContactForces out_of(std::size_t k) const { return columns.out.get(k); }

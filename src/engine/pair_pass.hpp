@@ -76,9 +76,9 @@ template <int W>
 
 // The size of a pair table's per-step columns above which the pair pass prefetches their rows
 // itself (PairPass::prefetch_rows) [bytes]. Measured on the project's machines (medians of
-// alternating runs, docs/benchmark.md): 3 % slower with the 10k packing (8.5 MB of columns,
-// which stay in the cache between steps), 10 % faster with 20k (17 MB), 6 % faster with 40k
-// (34 MB) at 1 thread and 10 % at 2.
+// alternating runs, docs/benchmark.md): 1 % slower with the 10k packing (6.2 MB of columns,
+// which stay in the cache between steps), no change with 20k (12.4 MB), 9 % faster with 40k
+// (25 MB) at 2 threads (within the noise at 1).
 inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 
 // The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
@@ -92,7 +92,7 @@ struct PairPass {
   const std::uint32_t *ti, *tj;
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
-  PairColumns<W>* columns;  // history, last forces, the law's springs
+  PairColumns<W>* columns;  // history and last forces
   contact::ModelParams model;
   MinimumImage image;
   double dt;                    // [s]
@@ -131,7 +131,6 @@ struct PairPass {
       columns->out.set(k, {});  // the per-particle sums add it unconditionally
     } else {
       params[k] = contact::sphere_sphere_params(model, r[ti[k]], r[tj[k]]);
-      columns->hot.set(k, params[k]);  // as PairTable::set_params
       columns->state.set(k, {});
       active[k] = 1;
     }
@@ -161,13 +160,12 @@ struct PairPass {
       __builtin_prefetch(&r[tj[k + l]]);
     }
   }
-  // Start fetching the table's blocks of candidates k .. k+W-1: the history and the springs,
-  // read once, and the outputs, about to be stored. Only when the table is too large to stay
+  // Start fetching the table's blocks of candidates k .. k+W-1: the history, read once, and
+  // the outputs, about to be stored. Only when the table is too large to stay
   // in the cache from one step to the next (stream_rows): the hardware's own prefetching does
   // not keep ahead of the table's streams then (docs/benchmark.md, "What bounds each case").
   void prefetch_rows(std::size_t k) const {
     columns->state.template prefetch_block<false>(k);
-    columns->hot.template prefetch_block<false>(k);
     columns->out.template prefetch_block<true>(k);
   }
 
@@ -200,7 +198,8 @@ struct PairPass {
         g.d, g.dist2, gather<W>(v, i), gather<W>(w, i), ri, gather<W>(v, j), gather<W>(w, j), rj,
         Pack<W>(dt));
     contact::BasicContactState<Pack<W>> s = columns->state.load(k);
-    contact::BasicContactParams<Pack<W>> p = columns->hot.load(k);
+    // the springs from the radii, as when the contacts formed (params[k])
+    contact::BasicContactParams<Pack<W>> p = contact::sphere_sphere_springs(model, ri, rj);
     if constexpr (Dashpots)
       contact::for_each_dashpot_param([&](auto field) {
         field(p) = Pack<W>::from_lanes([&](int l) { return field(params[k + l]); });

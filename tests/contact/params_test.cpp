@@ -5,6 +5,7 @@
 
 #include "contact/model.hpp"
 #include "contact/params.hpp"
+#include "core/pack.hpp"
 
 using namespace granlab::contact;
 
@@ -103,4 +104,40 @@ TEST(Params, RestitutionDamping) {
   EXPECT_DOUBLE_EQ(normal_damping_from_restitution(1.0, 2e4, 1e-3), 0.0);
   EXPECT_NEAR(normal_damping_from_restitution(std::exp(-M_PI), 2e4, 1e-3),
               std::sqrt(2.0) * std::sqrt(20.0), 1e-12);
+}
+
+// The springs of a pack of contacts, derived from the radii lane by lane (the engine's pair
+// pass), are the bits of sphere_sphere_params for each lane's radii, in every model variant.
+namespace {
+template <int W>
+void expect_pack_springs_are_the_one_contact_bits(const ModelParams& m) {
+  const auto ri = granlab::Pack<W>::from_lanes([](int l) { return 1e-4 * (1.0 + 0.137 * l); });
+  const auto rj = granlab::Pack<W>::from_lanes([](int l) { return 1.3e-4 / (1.0 + 0.071 * l); });
+  const BasicContactParams<granlab::Pack<W>> q = sphere_sphere_springs(m, ri, rj);
+  for (int l = 0; l < W; ++l) {
+    const ContactParams p = sphere_sphere_params(m, ri[l], rj[l]);
+    EXPECT_EQ(q.r_bar[l], p.r_bar) << "lane " << l;
+    EXPECT_EQ(q.R[l], p.R) << "lane " << l;
+    for_each_spring_param([&](auto field) { EXPECT_EQ(field(q)[l], field(p)) << "lane " << l; });
+    EXPECT_EQ(q.c_n[l], 0.0);  // the dashpots are not derived here
+  }
+}
+void expect_pack_springs_in_every_variant(int beta_percent) {
+  ModelParams m = paper(beta_percent / 100.0);
+  m.c_n = 2e-3;
+  m.c_s = 1e-3;
+  for (int variant = 0; variant < 4; ++variant) {
+    m.rolling = variant != 1;
+    m.twisting = variant != 2;
+    m.equal_stiffness = variant == 3;
+    expect_pack_springs_are_the_one_contact_bits<4>(m);
+    expect_pack_springs_are_the_one_contact_bits<8>(m);
+  }
+}
+}  // namespace
+
+TEST(Params, PackSpringsAreTheOneContactBitsLaneByLane) {
+  expect_pack_springs_in_every_variant(30);
+  expect_pack_springs_in_every_variant(50);
+  expect_pack_springs_in_every_variant(0);  // no disc: no rolling or twisting springs
 }

@@ -105,7 +105,6 @@ void expect_history_by_ids(const PairTable& t, const std::vector<ParticleId>& id
     EXPECT_TRUE(same_bits(t.params[k], params_for(a, b)));
     EXPECT_TRUE(same_bits(t.state_of(k), state_for(a, b)));
     EXPECT_TRUE(same_bits(t.out_of(k), forces_for(a, b)));
-    EXPECT_EQ(t.columns.hot.get(k).K_n, params_for(a, b).K_n);  // the law's copy of the springs
   }
   EXPECT_GT(carried, t.size() / 5);
 }

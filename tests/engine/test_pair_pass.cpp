@@ -180,36 +180,6 @@ TEST(PairPass, ThisBuildsWidthMatchesOneByOne) {
   }
 }
 
-// The hot columns hold exactly the springs and limits of the full parameters, lane by lane.
-template <int W>
-void expect_hot_columns_hold_springs() {
-  PairColumns<W> c;
-  c.assign(2 * W + 1);
-  for (std::size_t k = 0; k < 2 * W + 1; ++k) {
-    contact::ContactParams p;
-    double value = 1.0 + 100.0 * static_cast<double>(k);
-    contact::for_each_spring_param([&](auto field) { field(p) = value++; });
-    contact::for_each_dashpot_param([&](auto field) { field(p) = value++; });
-    c.hot.set(k, p);
-    const contact::ContactParams h = c.hot.get(k);
-    EXPECT_EQ(h.K_n, p.K_n);
-    EXPECT_EQ(h.K_s, p.K_s);
-    EXPECT_EQ(h.K_r, p.K_r);
-    EXPECT_EQ(h.K_t, p.K_t);
-    EXPECT_EQ(h.mu, p.mu);
-    EXPECT_EQ(h.roll_cap_per_Fn, p.roll_cap_per_Fn);
-    EXPECT_EQ(h.twist_cap_per_Fn, p.twist_cap_per_Fn);
-    EXPECT_EQ(h.c_n, 0.0);  // the dashpots are not in the hot copy
-    EXPECT_EQ(p.c_t, 11.0 + 100.0 * static_cast<double>(k));  // 7 springs, then 4 dashpots
-  }
-  const contact::BasicContactParams<Pack<W>> q = c.hot.load(W);  // entries W .. 2W-1
-  for (int l = 0; l < W; ++l) EXPECT_EQ(q.K_n[l], c.hot.get(W + l).K_n) << "lane " << l;
-}
-TEST(PairPass, HotColumnsHoldTheSpringFields) {
-  expect_hot_columns_hold_springs<4>();
-  expect_hot_columns_hold_springs<8>();
-}
-
 // Blocks of W entries: an entry set one by one reads back the same, a block loads as the
 // pack of its entries, and a masked store changes only the lanes of its mask.
 template <int W>
