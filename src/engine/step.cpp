@@ -2,6 +2,8 @@
 
 #include "core/parallel.hpp"
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <type_traits>
 
@@ -55,6 +57,16 @@ template <class S>
 template <class V>
 [[gnu::always_inline]] inline auto& component(V& v, int axis) {
   return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
+// The side of a pair a particle's sums read (sum_contact_forces): as_j = 1 where the particle
+// is the pair's j, else 0. side_sign: −1 or +1 (the sign bit set from as_j, no branch);
+// torque_row: the outputs' first value of the torque about that particle's centre.
+[[gnu::always_inline]] inline double side_sign(std::uint32_t as_j) {
+  return std::bit_cast<double>(std::uint64_t{0x3FF0000000000000} | std::uint64_t{as_j} << 63);
+}
+[[gnu::always_inline]] inline int torque_row(std::uint32_t as_j) {
+  using V = ForceValues;
+  return V::torque_i + (V::torque_j - V::torque_i) * static_cast<int>(as_j);
 }
 }  // namespace
 
@@ -127,20 +139,21 @@ void Simulation::integrate_first_half(const AffineMap map) {
 // independent of the thread count: its pairs in increasing partner id — first where p is j
 // (receives −F_i and torque_j), then where p is i — then its walls. Only the touching pairs
 // are read (PairTable::act): the others would add exact zeros (out_of(k) = 0), which change
-// no sum (f starts at +0 and so is never −0).
+// no sum (f starts at +0 and so is never −0). Both sides in one loop, so that a particle has
+// one loop end to predict, not two (the ends of these short loops of varying length were
+// nearly all of a step's mispredicted branches, docs/benchmark.md): where p is j, s = −1
+// and s·F_i = −F_i exactly, so f + s·F_i has the bits of f − F_i.
 inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
   if (pairs_.stale[p]) pairs_.refresh_touching(p);  // its pairs opened or closed
   const std::uint32_t* act = pairs_.act.data();
   const auto& out = pairs_.columns.out;
   using V = ForceValues;
   const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
-  for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) {
-    f -= out.vec(act[e], V::force_i);
-    m += out.vec(act[e], V::torque_j);
-  }
-  for (std::uint32_t e = mid; e < end; ++e) {
-    f += out.vec(act[e], V::force_i);
-    m += out.vec(act[e], V::torque_i);
+  for (std::uint32_t e = pairs_.inc_start[p]; e < end; ++e) {
+    const std::uint32_t as_j = e < mid ? 1u : 0u;  // (no branch: a flag)
+    const std::uint32_t k = act[e];
+    f += side_sign(as_j) * out.vec(k, V::force_i);
+    m += out.vec(k, torque_row(as_j));
   }
   const std::uint32_t w0 = wall_contacts_.first[p];
   for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
@@ -158,14 +171,13 @@ inline void Simulation::prefetch_contact_forces(std::size_t p) const {
   const auto& out = pairs_.columns.out;
   using V = ForceValues;
   const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
-  auto fetch = [&](std::uint32_t k, int torque) {  // rows f .. f+2 span at most two lines
-    for (int f : {V::force_i, torque}) {
-      __builtin_prefetch(out.address(k, f));
+  for (std::uint32_t e = pairs_.inc_start[p]; e < end; ++e) {  // one loop, as the sums
+    const std::uint32_t k = act[e];
+    for (int f : {static_cast<int>(V::force_i), torque_row(e < mid ? 1u : 0u)}) {
+      __builtin_prefetch(out.address(k, f));  // rows f .. f+2 span at most two lines
       __builtin_prefetch(out.address(k, f + 2));
     }
-  };
-  for (std::uint32_t e = pairs_.inc_start[p]; e < mid; ++e) fetch(act[e], V::torque_j);
-  for (std::uint32_t e = mid; e < end; ++e) fetch(act[e], V::torque_i);
+  }
 }
 
 namespace {
