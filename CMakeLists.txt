@@ -15,8 +15,8 @@ endif()
 
 option(GRANLAB_WERROR "Treat warnings as errors" ON)
 option(GRANLAB_TESTS "Build the test suite" ON)
-option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: the force loop's packs of 4 lanes with AVX, 8 with AVX-512)" ON)
-set(GRANLAB_PACK_WIDTH "" CACHE STRING "Lanes per pack in the force loop: 1, 4 or 8 (empty: the widest register of the target)")
+option(GRANLAB_NATIVE "Compile for this machine's CPU (-march=native: the force loop's packs of 4 lanes with AVX)" ON)
+set(GRANLAB_PACK_WIDTH "" CACHE STRING "Lanes per pack in the force loop: 1, 4 or 8 (empty: 4 with AVX, 1 without)")
 option(GRANLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
