@@ -35,6 +35,14 @@ inline constexpr int kPackWidth = 4;
 inline constexpr int kPackWidth = 1;
 #endif
 static_assert(kPackWidth == 1 || kPackWidth == 4 || kPackWidth == 8, "pack width: 1, 4 or 8");
+// The widest pack the pair pass may run over tables of kPackWidth-wide blocks: two blocks of 4
+// at once (8 lanes, one register) where the CPU has AVX-512, else kPackWidth. The engine uses
+// it for tables small enough to stay in the cache (engine/forces.cpp).
+#if defined(__AVX512F__)
+inline constexpr int kWidePackWidth = kPackWidth == 4 ? 8 : kPackWidth;
+#else
+inline constexpr int kWidePackWidth = kPackWidth;
+#endif
 
 namespace pack_detail {
 template <int W>
@@ -346,6 +354,16 @@ template <int W>
 template <int W>
 [[gnu::always_inline]] inline void store(double* a, const Pack<W>& p) {
   std::memcpy(a, &p.v, sizeof(double) * W);
+}
+// Two packs of 4 lanes as one of 8 (a's lanes first), and the two halves of a pack of 8.
+[[gnu::always_inline]] inline Pack<8> join(const Pack<4>& a, const Pack<4>& b) {
+  return Pack<8>(__builtin_shufflevector(a.v, b.v, 0, 1, 2, 3, 4, 5, 6, 7));
+}
+[[gnu::always_inline]] inline Pack<4> low_half(const Pack<8>& p) {
+  return Pack<4>(__builtin_shufflevector(p.v, p.v, 0, 1, 2, 3));
+}
+[[gnu::always_inline]] inline Pack<4> high_half(const Pack<8>& p) {
+  return Pack<4>(__builtin_shufflevector(p.v, p.v, 4, 5, 6, 7));
 }
 
 }  // namespace granlab

@@ -18,16 +18,32 @@
 
 namespace granlab::engine {
 
+// The pair table on packs of kPackWidth lanes, one block of the table each; or, where the
+// build has wider packs (kWidePackWidth: 8 lanes with AVX-512) and the table stays in the cache
+// from one step to the next, on packs of two blocks. The same bits either way (each lane has
+// those of the one-contact law). Measured on the project's machines (docs/benchmark.md): the
+// wide packs are about 9 % faster with the 10k packing, and 6–13 % slower with 40k, whose
+// table streams from memory.
 template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
+  const bool streamed = pairs_.size() * pairs_.columns.bytes_per_entry() > kStreamedColumnsBytes;
+  if constexpr (kWidePackWidth != kPackWidth)
+    if (!streamed) return evaluate_pairs_on<kWidePackWidth, Ledger, Dashpots>(dt_eval, false);
+  evaluate_pairs_on<kPackWidth, Ledger, Dashpots>(dt_eval, streamed);
+}
+
+// The pair pass on packs of W lanes; stream_rows: the table's rows are fetched ahead
+// (PairPass::prefetch_rows).
+template <int W, bool Ledger, bool Dashpots>
+void Simulation::evaluate_pairs_on(double dt_eval, bool stream_rows) {
   PairTable& t = pairs_;
   const std::size_t n = t.size();
-  const PairPass<kPackWidth, Ledger, Dashpots> pass{
+  const PairPass<W, Ledger, Dashpots, kPackWidth> pass{
       P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
       t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
       t.params.data(), &t.columns,       cfg_.model,           MinimumImage(box_),
       dt_eval,         cfg_.max_overlap_fraction,               t.stale.data(),
-      n * t.columns.bytes_per_entry() > kStreamedColumnsBytes};
+      stream_rows};
   // The table in the ledger's reduction blocks (reduction.hpp); with the ledger, each block's
   // dissipation is summed as its contacts are evaluated, in index order (pair_range): the
   // same bits at any thread count.
@@ -41,7 +57,7 @@ void Simulation::evaluate_pairs(double dt_eval) {
     for (std::size_t b = share.begin; b < share.end; ++b) {
       const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
       contact::Dissipation sum{};
-      over = pair_range<kPackWidth>(pass, begin, end, sum) || over;
+      over = pair_range(pass, begin, end, sum) || over;
       if constexpr (Ledger) sums_out[b] = sum;
     }
     return over;

@@ -6,7 +6,6 @@
 // keeps the law's per-step state this way (contact_table.hpp, pair_pass.hpp).
 
 #include <cstddef>
-#include <type_traits>
 #include <vector>
 
 #include "core/lanes.hpp"
@@ -23,8 +22,6 @@ template <class Values, int W>
 class LaneColumns {
  public:
   using One = typename Values::template Of<double>;
-  // (W = 1: the entries one by one; there is no pack of one lane)
-  using Packed = typename Values::template Of<std::conditional_t<(W > 1), Pack<W>, double>>;
 
   // n entries, all values zero.
   void assign(std::size_t n) {
@@ -43,19 +40,39 @@ class LaneColumns {
     int f = 0;
     Values::each(x, [&](const double& v) { value(k, f++) = v; });
   }
-  // Entries k .. k + W − 1, k a multiple of W.
-  [[gnu::always_inline]] Packed load(std::size_t k) const {
-    Packed x{};
+  // Entries k .. k + P − 1 as packs of P lanes, k a multiple of W: the block of k (P = W), or
+  // it and the next one (P = 2W, joined lane by lane: packs of 8 over blocks of 4).
+  template <int P = W>
+  [[gnu::always_inline]] typename Values::template Of<Pack<P>> load(std::size_t k) const {
+    static_assert(P == W || P == 2 * W, "one block or two");
+    typename Values::template Of<Pack<P>> x{};
     int f = 0;
-    Values::each(x, [&](Pack<W>& v) { v = granlab::load<W>(row(k, f++)); });
+    Values::each(x, [&](Pack<P>& v) {
+      if constexpr (P == W) v = granlab::load<W>(row(k, f));
+      else v = join(granlab::load<W>(row(k, f)), granlab::load<W>(row(k + W, f)));
+      ++f;
+    });
     return x;
   }
-  // Stores entries k .. k + W − 1 for the lanes of `on` only: the others keep their values.
-  [[gnu::always_inline]] void store_where(std::size_t k, const Packed& x, const Mask<W>& on) {
+  // Stores entries k .. k + P − 1 (as load) for the lanes of `on` only: the others keep their
+  // values.
+  template <int P = W>
+  [[gnu::always_inline]] void store_where(std::size_t k, const typename Values::template Of<Pack<P>>& x,
+                                          const Mask<P>& on) {
+    static_assert(P == W || P == 2 * W, "one block or two");
     int f = 0;
-    Values::each(x, [&](const Pack<W>& v) {
-      double* const p = row(k, f++);
-      granlab::store<W>(p, select(on, v, granlab::load<W>(p)));
+    Values::each(x, [&](const Pack<P>& v) {
+      if constexpr (P == W) {
+        double* const p = row(k, f);
+        granlab::store<W>(p, select(on, v, granlab::load<W>(p)));
+      } else {
+        double* const p = row(k, f);
+        double* const q = row(k + W, f);
+        const Pack<P> kept = select(on, v, join(granlab::load<W>(p), granlab::load<W>(q)));
+        granlab::store<W>(p, low_half(kept));
+        granlab::store<W>(q, high_half(kept));
+      }
+      ++f;
     });
   }
 

@@ -83,16 +83,18 @@ inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 
 // The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
 // cannot then alias the vectors' own bookkeeping), with the model and the step. W: the width
-// of the table's blocks (PairColumns) and of the packs. Ledger: the law also gives each
-// contact's dissipation; Dashpots: the law's dashpot terms are compiled in.
-template <int W, bool Ledger, bool Dashpots>
+// of the packs; B: that of the table's blocks (PairColumns), W or W/2 (a pack of 8 lanes over
+// two blocks of 4). Ledger: the law also gives each contact's dissipation; Dashpots: the law's
+// dashpot terms are compiled in.
+template <int W, bool Ledger, bool Dashpots, int B = W>
 struct PairPass {
+  static_assert(W == B || W == 2 * B, "a pack spans one block of the table or two");
   const Vec3 *x, *v, *w;  // particle positions [m], velocities [m/s], spins [rad/s]
   const double* r;        // radii [m]
   const std::uint32_t *ti, *tj;
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
-  PairColumns<W>* columns;  // history and last forces
+  PairColumns<B>* columns;  // history and last forces
   contact::ModelParams model;
   MinimumImage image;
   double dt;                    // [s]
@@ -165,8 +167,10 @@ struct PairPass {
   // in the cache from one step to the next (stream_rows): the hardware's own prefetching does
   // not keep ahead of the table's streams then (docs/benchmark.md, "What bounds each case").
   void prefetch_rows(std::size_t k) const {
-    columns->state.template prefetch_block<false>(k);
-    columns->out.template prefetch_block<true>(k);
+    for (std::size_t h = 0; h < W; h += B) {
+      columns->state.template prefetch_block<false>(k + h);
+      columns->out.template prefetch_block<true>(k + h);
+    }
   }
 
   // --- the law (docs/contact-model.md, "The law, in order") ---
@@ -184,7 +188,7 @@ struct PairPass {
     if constexpr (Ledger) dissipated += res.dissipated;
     return m.u_n > max_overlap_fraction * std::min(r[i], r[j]);
   }
-  // The W candidates k .. k+W-1 (k a multiple of W; one block of the columns) on one pack,
+  // The W candidates k .. k+W-1 (k a multiple of W; one or two blocks of the columns) on one pack,
   // their gaps g: the law runs on every lane and keeps the results of the touching ones. The
   // others, apart (finite separations, negative overlaps) and holding zero history and forces,
   // keep their values. With the ledger the touching lanes' dissipation is added to
@@ -197,7 +201,7 @@ struct PairPass {
     const auto m = contact::sphere_sphere_motion_touching<Pack<W>>(
         g.d, g.dist2, gather<W>(v, i), gather<W>(w, i), ri, gather<W>(v, j), gather<W>(w, j), rj,
         Pack<W>(dt));
-    contact::BasicContactState<Pack<W>> s = columns->state.load(k);
+    contact::BasicContactState<Pack<W>> s = columns->state.template load<W>(k);
     // the springs from the radii, as when the contacts formed (params[k])
     contact::BasicContactParams<Pack<W>> p = contact::sphere_sphere_springs(model, ri, rj);
     if constexpr (Dashpots)
@@ -205,8 +209,8 @@ struct PairPass {
         field(p) = Pack<W>::from_lanes([&](int l) { return field(params[k + l]); });
       });
     const auto res = contact::evaluate_as<Ledger, Dashpots>(p, s, m);
-    columns->state.store_where(k, s, on);
-    columns->out.store_where(k, {res.force_i, res.torque_i, res.torque_j}, on);
+    columns->state.template store_where<W>(k, s, on);
+    columns->out.template store_where<W>(k, {res.force_i, res.torque_i, res.torque_j}, on);
     const Mask<W> sliding = res.sliding && on, rolling = res.rolling && on,
                   twisting = res.twisting && on;
     // flags_of, four lanes (bytes) at a time: kSliding = 1, kRolling = 2, kTwisting = 4
@@ -229,8 +233,8 @@ struct PairPass {
 // touching contacts' dissipation is added to `dissipated` in entry order (the ledger's order:
 // the same at any pack width and thread count). Returns whether an overlap exceeded the
 // blow-up limit.
-template <int W, bool Ledger, bool Dashpots>
-bool pair_range(const PairPass<W, Ledger, Dashpots> pass, std::size_t begin, std::size_t end,
+template <int W, bool Ledger, bool Dashpots, int B>
+bool pair_range(const PairPass<W, Ledger, Dashpots, B> pass, std::size_t begin, std::size_t end,
                 contact::Dissipation& dissipated) {
   bool bad = false;
   std::size_t k = begin;

@@ -177,6 +177,7 @@ class Simulation {
   void rebuild_tables(const BuildFrame& at, const PairHistory& pair_history,
                       const std::vector<ContactRecord>& wall_history);
   template <bool Ledger, bool Dashpots> void evaluate_pairs(double dt_eval);  // forces.cpp
+  template <int W, bool Ledger, bool Dashpots> void evaluate_pairs_on(double dt_eval, bool stream_rows);
   template <bool Ledger> void evaluate_walls(double dt_eval);
   void sum_wall_forces();
   void check_blow_up_particles() const;   // checks.cpp

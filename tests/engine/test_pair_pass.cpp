@@ -74,8 +74,9 @@ struct Cloud {
     for (Vec3& p : x)
       for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
   }
-  template <bool Ledger, bool Dashpots, int W>
-  PairPass<W, Ledger, Dashpots> pass(Table<W>& t, double dt) const {
+  // Packs of W lanes over the table's blocks of B.
+  template <bool Ledger, bool Dashpots, int W, int B = W>
+  PairPass<W, Ledger, Dashpots, B> pass(Table<B>& t, double dt) const {
     return {x.data(),        v.data(),   w.data(),      r.data(), ti.data(),         tj.data(),
             t.active.data(), t.flags.data(), t.params.data(), &t.columns, model,
             MinimumImage(box), dt,       0.05};
@@ -83,8 +84,8 @@ struct Cloud {
 };
 
 // Every candidate through the one-contact path; the dissipation summed in entry order.
-template <int W, bool Ledger, bool Dashpots>
-bool one_by_one(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n,
+template <int W, bool Ledger, bool Dashpots, int B>
+bool one_by_one(const PairPass<W, Ledger, Dashpots, B>& pass, std::size_t n,
                 contact::Dissipation& dissipated) {
   bool bad = false;
   for (std::size_t k = 0; k < n; ++k) {
@@ -96,8 +97,8 @@ bool one_by_one(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n,
 }
 
 // The gap test W candidates at a time gives the one-candidate bits.
-template <int W, bool Ledger, bool Dashpots>
-void expect_gaps_match(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n) {
+template <int W, bool Ledger, bool Dashpots, int B>
+void expect_gaps_match(const PairPass<W, Ledger, Dashpots, B>& pass, std::size_t n) {
   for (std::size_t k = 0; k + W <= n; k += W) {
     const Gap<Pack<W>> g = pass.gaps(k);
     for (int l = 0; l < W; ++l) {
@@ -110,22 +111,23 @@ void expect_gaps_match(const PairPass<W, Ledger, Dashpots>& pass, std::size_t n)
 }
 
 // stream_rows: the packed path also prefetches the table's rows itself (as for a table too
-// large for the cache), which must change nothing.
-template <int W, bool Ledger, bool Dashpots>
+// large for the cache), which must change nothing. B: the width of the table's blocks, W or
+// W/2 (packs of 8 lanes over blocks of 4, as the engine runs small tables with AVX-512).
+template <int W, bool Ledger, bool Dashpots, int B = W>
 void expect_packs_match_one_by_one(std::uint64_t seed, bool stream_rows = false) {
   Cloud c(seed, Dashpots);
   const std::size_t n = c.ti.size();
   ASSERT_GT(n, 200u);
-  Cloud::Table<W> scalar(n), packed(n);
+  Cloud::Table<B> scalar(n), packed(n);
   std::mt19937_64 g(seed + 100);
   const double dt = 2e-2;
   testing::Coverage covered;
   for (int step = 0; step < 150; ++step) {
     c.move(g, dt);
     contact::Dissipation d_scalar{}, d_packed{};
-    const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots>(scalar, dt), n, d_scalar);
-    expect_gaps_match(c.pass<Ledger, Dashpots>(packed, dt), n);
-    auto packed_pass = c.pass<Ledger, Dashpots>(packed, dt);
+    const bool bad_scalar = one_by_one(c.pass<Ledger, Dashpots, W, B>(scalar, dt), n, d_scalar);
+    expect_gaps_match(c.pass<Ledger, Dashpots, W, B>(packed, dt), n);
+    auto packed_pass = c.pass<Ledger, Dashpots, W, B>(packed, dt);
     packed_pass.stream_rows = stream_rows;
     const bool bad_packed = pair_range(packed_pass, 0, n, d_packed);
     EXPECT_EQ(bad_scalar, bad_packed);
@@ -170,11 +172,18 @@ TEST(PairPass, Packs4MatchOneByOneWithTheRowsPrefetched) {
 TEST(PairPass, Packs8MatchOneByOneWithTheRowsPrefetched) {
   expect_packs_match_one_by_one<8, true, false>(6, true);
 }
-TEST(PairPass, ThisBuildsWidthMatchesOneByOne) {
+TEST(PairPass, Packs8OverBlocksOf4MatchOneByOne) {
+  expect_packs_match_one_by_one<8, false, false, 4>(7);
+  expect_packs_match_one_by_one<8, true, true, 4>(8);
+  expect_packs_match_one_by_one<8, true, false, 4>(9, true);
+}
+TEST(PairPass, ThisBuildsWidthsMatchOneByOne) {
   constexpr int W = kPackWidth > 1 ? kPackWidth : 4;  // (the branch below is formed at W = 1 too)
+  constexpr int Wide = kWidePackWidth > 1 ? kWidePackWidth : 4;
   if constexpr (kPackWidth > 1) {
     expect_packs_match_one_by_one<W, true, false>(5);
     expect_packs_match_one_by_one<W, false, true>(6);
+    expect_packs_match_one_by_one<Wide, true, false, W>(10);  // the packs of small tables
   } else {
     GTEST_SKIP() << "this build evaluates every contact one by one (kPackWidth = 1)";
   }
@@ -211,6 +220,19 @@ void expect_columns_lane_by_lane() {
     EXPECT_EQ(t.get(W + l).M_t, state(W + l).M_t + (l % 2 == 0 ? 1000.0 : 0.0)) << "lane " << l;
   EXPECT_EQ(t.get(0).M_t, state(0).M_t);  // the other blocks are untouched
   EXPECT_EQ(t.get(2 * W).M_t, state(2 * W).M_t);
+  if constexpr (W == 4) {  // a pack of 8 lanes over blocks 0 and 1, and its masked store
+    contact::BasicContactState<Pack<8>> w = t.template load<8>(0);
+    double before[8];
+    for (int l = 0; l < 8; ++l) {
+      ASSERT_TRUE(same_bits(lane(w.F_s, l), t.get(l).F_s) && same_bits(w.M_t[l], t.get(l).M_t)) << "lane " << l;
+      before[l] = t.get(l).M_t;
+    }
+    w.M_t = w.M_t + 7.0;
+    const Mask<8> upper = Pack<8>::from_lanes([](int l) { return l >= 3 ? 1.0 : 0.0; }) == 1.0;
+    t.template store_where<8>(0, w, upper);  // lanes 3 .. 7: both blocks
+    for (int l = 0; l < 8; ++l) EXPECT_EQ(t.get(l).M_t, before[l] + (l >= 3 ? 7.0 : 0.0)) << "lane " << l;
+    EXPECT_EQ(t.get(2 * W).M_t, state(2 * W).M_t);  // the third block is untouched
+  }
 }
 TEST(PairPass, ColumnsReadLaneByLane) {
   expect_columns_lane_by_lane<4>();
