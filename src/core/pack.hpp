@@ -9,8 +9,10 @@
 //
 // kPackWidth is the width the engine's force loop uses on this build: GRANLAB_PACK_WIDTH when
 // the build sets it, else 4 with AVX and 1 (the one-contact law) without, where a pack costs
-// more than its lanes one at a time. 8 lanes (one AVX-512 register) are built and tested on
-// request only: on the AVX-512 machines measured they were slower than 4 (docs/benchmark.md).
+// more than its lanes one at a time. A build of 8 lanes (one AVX-512 register) throughout is
+// made on request only: on the AVX-512 machines measured it was slower than 4 with large
+// tables (docs/benchmark.md); kWidePackWidth (below) lets the pair pass run 8 lanes over
+// blocks of 4 where that pays.
 
 #include <cmath>
 #include <cstdint>

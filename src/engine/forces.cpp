@@ -22,8 +22,8 @@ namespace granlab::engine {
 // build has wider packs (kWidePackWidth: 8 lanes with AVX-512) and the table stays in the cache
 // from one step to the next, on packs of two blocks. The same bits either way (each lane has
 // those of the one-contact law). Measured on the project's machines (docs/benchmark.md): the
-// wide packs are about 9 % faster with the 10k packing, and 6–13 % slower with 40k, whose
-// table streams from memory.
+// wide packs are 3–5 % faster with the 10k packing and the lab sample, and 8 lanes 6–13 %
+// slower with 40k, whose table streams from memory.
 template <bool Ledger, bool Dashpots>
 void Simulation::evaluate_pairs(double dt_eval) {
   const bool streamed = pairs_.size() * pairs_.columns.bytes_per_entry() > kStreamedColumnsBytes;
