@@ -38,9 +38,10 @@ inline constexpr int kPackWidth = 1;
 #endif
 static_assert(kPackWidth == 1 || kPackWidth == 4 || kPackWidth == 8, "pack width: 1, 4 or 8");
 // The widest pack the pair pass may run over tables of kPackWidth-wide blocks: two blocks of 4
-// at once (8 lanes, one register) where the CPU has AVX-512, else kPackWidth. The engine uses
-// it for tables small enough to stay in the cache (engine/forces.cpp).
-#if defined(__AVX512F__)
+// at once (8 lanes, one register) where the CPU has AVX-512, else kPackWidth (and always with
+// the CMake option GRANLAB_WIDE_PACKS=OFF, for a CPU whose 512-bit work is slow). The engine
+// uses it for tables small enough to stay in the cache (engine/forces.cpp).
+#if defined(__AVX512F__) && !defined(GRANLAB_NO_WIDE_PACKS)
 inline constexpr int kWidePackWidth = kPackWidth == 4 ? 8 : kPackWidth;
 #else
 inline constexpr int kWidePackWidth = kPackWidth;
