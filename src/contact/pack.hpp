@@ -13,20 +13,18 @@
 
 namespace granlab::contact {
 
-// The law's parameters of entries k[0..W-1] (params.hpp): the springs from `springs`
-// (ContactParams, or any struct with the same names), the dashpots from `full` when Dashpots
-// (else left zero: the law without dashpots does not read them).
-template <int W, bool Dashpots, class Springs>
-[[gnu::always_inline]] inline BasicContactParams<Pack<W>> load_params(const Springs* springs,
-                                                                    const ContactParams* full,
+// The law's parameters of entries k[0..W-1] (params.hpp): the springs, and the dashpots when
+// Dashpots (else left zero: the law without dashpots does not read them).
+template <int W, bool Dashpots>
+[[gnu::always_inline]] inline BasicContactParams<Pack<W>> load_params(const ContactParams* p,
                                                                     const std::uint32_t* k) {
   BasicContactParams<Pack<W>> q;
   for_each_spring_param([&](auto field) {
-    field(q) = Pack<W>::from_lanes([&](int l) { return field(springs[k[l]]); });
+    field(q) = Pack<W>::from_lanes([&](int l) { return field(p[k[l]]); });
   });
   if constexpr (Dashpots)
     for_each_dashpot_param([&](auto field) {
-      field(q) = Pack<W>::from_lanes([&](int l) { return field(full[k[l]]); });
+      field(q) = Pack<W>::from_lanes([&](int l) { return field(p[k[l]]); });
     });
   return q;
 }

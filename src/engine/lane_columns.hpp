@@ -62,11 +62,10 @@ class LaneColumns {
     static_assert(P == W || P == 2 * W, "one block or two");
     int f = 0;
     Values::each(x, [&](const Pack<P>& v) {
+      double* const p = row(k, f);
       if constexpr (P == W) {
-        double* const p = row(k, f);
         granlab::store<W>(p, select(on, v, granlab::load<W>(p)));
       } else {
-        double* const p = row(k, f);
         double* const q = row(k + W, f);
         const Pack<P> kept = select(on, v, join(granlab::load<W>(p), granlab::load<W>(q)));
         granlab::store<W>(p, low_half(kept));

@@ -99,9 +99,9 @@ struct WallPass {
     contact::BasicContactState<Pack<W>> s = contact::load_state<W>(state, k);
     const auto res = with_dashpots == W
                          ? contact::evaluate_as<Ledger, true>(
-                               contact::load_params<W, true>(params, params, k), s, m)
+                               contact::load_params<W, true>(params, k), s, m)
                          : contact::evaluate_as<Ledger, false>(
-                               contact::load_params<W, false>(params, params, k), s, m);
+                               contact::load_params<W, false>(params, k), s, m);
     for (int l = 0; l < W; ++l) {
       state[k[l]] = contact::state_lane(s, l);
       out[k[l]] = {granlab::lane(res.force_i, l), granlab::lane(res.torque_i, l), {}};

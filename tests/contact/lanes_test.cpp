@@ -196,7 +196,7 @@ void run_random_contacts(std::uint64_t seed) {
     mp.dt = pack_val(&ContactMotion::dt);
     BasicContactState<Pack<W>> sp = load_state<W>(packed, k);
     const BasicContactResult<Pack<W>> rp =
-        evaluate_as<Energy, Dashpots>(load_params<W, Dashpots>(params, params, k), sp, mp);
+        evaluate_as<Energy, Dashpots>(load_params<W, Dashpots>(params, k), sp, mp);
     for (int l = 0; l < W; ++l) {
       const ContactResult rs = evaluate_as<Energy, Dashpots>(params[l], scalar[l], m[l]);
       packed[l] = state_lane(sp, l);
