@@ -14,4 +14,12 @@ inline std::size_t& parallel_min_items() {
   return items;
 }
 
+// A hint to the processor that this thread is spinning on a value another thread will write
+// (x86: PAUSE, which also frees the core's resources for a sibling thread); elsewhere nothing.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
 }  // namespace granlab

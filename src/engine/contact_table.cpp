@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/parallel.hpp"
+#include "engine/reduction.hpp"
 
 namespace granlab::engine {
 
@@ -88,6 +89,17 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
     while (mid < inc_start[p + 1] && (inc[mid] & 1u)) ++mid;
     inc_mid[p] = mid;
     for (auto e = first; e != last; ++e) *e >>= 1;  // keep the pair index only
+  }
+  const std::size_t particle_blocks = (np + kParticleBlock - 1) / kParticleBlock;
+  first_pair_block.assign(particle_blocks, UINT32_MAX);
+  last_pair_block.assign(particle_blocks, 0);
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::size_t b = p / kParticleBlock;
+    for (std::uint32_t e = inc_start[p]; e < inc_start[p + 1]; ++e) {
+      const auto pb = static_cast<std::uint32_t>(inc[e] / kReductionBlock);
+      first_pair_block[b] = std::min(first_pair_block[b], pb);
+      last_pair_block[b] = std::max(last_pair_block[b], pb);
+    }
   }
   act.assign(inc.size(), 0);
   act_mid.assign(np, 0);

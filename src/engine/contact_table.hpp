@@ -154,6 +154,11 @@ class PairTable {
   std::vector<std::uint32_t> act, act_mid, act_end;
   std::vector<std::uint8_t> stale;
   void refresh_touching(std::size_t p);
+  // Per block of kParticleBlock particles (reduction.hpp): the first and the last block of
+  // kReductionBlock pairs that hold a pair of its particles (first > last: none). The force
+  // phase sums a block of particles once those pair blocks are evaluated, and no sooner,
+  // since it changes the velocities they read (step.cpp, contacts_and_forces).
+  std::vector<std::uint32_t> first_pair_block, last_pair_block;
 
  private:
   void copy_contact(std::size_t k, const PairTable& from, std::size_t kf);

@@ -49,7 +49,7 @@ void Simulation::compute_ledger_state() const {
 
 void Simulation::accumulate_dissipation() {
   using contact::Dissipation;
-  // The pairs' blocks were summed by evaluate_pairs (forces.cpp), in block order here.
+  // The pairs' blocks were summed by pair_share (forces.cpp), in block order here.
   Dissipation pairs{};
   for (const Dissipation& b : pair_dissipation_blocks_) pairs += b;
   const Dissipation wall = block_sum<Dissipation>(wall_contacts_.size(), [&](std::size_t k) {

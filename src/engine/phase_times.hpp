@@ -28,6 +28,18 @@ class PhaseClock {
     t_->*field += std::chrono::duration<double>(now - last_).count();
     last_ = now;
   }
+  // The time since the last lap split in two: `first_seconds` of it (at most all of it) to
+  // one field, the rest to another — for a parallel region that holds two phases, split as
+  // its first thread spent it.
+  void lap_split(double PhaseTimes::*first, double first_seconds, double PhaseTimes::*second) {
+    if (!t_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double all = std::chrono::duration<double>(now - last_).count();
+    const double a = first_seconds < all ? first_seconds : all;
+    t_->*first += a;
+    t_->*second += all - a;
+    last_ = now;
+  }
 
  private:
   PhaseTimes* t_;

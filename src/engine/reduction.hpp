@@ -9,6 +9,9 @@
 namespace granlab::engine {
 
 inline constexpr std::size_t kReductionBlock = 2048;
+// Particles per block of the force phase (step.cpp): the unit its threads share and that of
+// the ledger's damping sums; small enough to balance two threads.
+inline constexpr std::size_t kParticleBlock = 256;
 
 // Σ_{i<n} term(i) for a T with a default constructor (zero) and +=.
 template <class T, class F>

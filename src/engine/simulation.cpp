@@ -19,8 +19,7 @@ Simulation::Simulation(ParticleSet particles, const Box& box, const SimulationCo
     : Simulation(RestoreTag{}, std::move(particles), box, cfg) {
   init_walls();
   rebuild_neighbours(true);
-  evaluate_contacts(0.0);  // forces of the initial configuration (no increments)
-  gather_damp_kick(false);
+  contacts_and_forces(0.0, false);  // forces of the initial configuration (no increments)
   check_time_step();
   reset_ledger();
 }

@@ -154,11 +154,20 @@ class Simulation {
   AffineMap move_walls();  // the walls' move, and the particles' affine following of it
   void integrate_first_half(AffineMap map);
   void update_neighbours();
-  void evaluate_contacts(double dt_eval);
+  // The contact law on every wall contact and candidate pair, then per particle the forces
+  // gathered, local damping and (kick) the second half kick (ledger: the dissipation, D_d,
+  // W_g), in one parallel region (step.cpp). Returns the seconds the first thread spent in
+  // the contact law (for the phase times).
+  double contacts_and_forces(double dt_eval, bool kick);
   void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m);  // step.cpp
   void prefetch_contact_forces(std::size_t p) const;
-  // Forces gathered per particle, local damping, and (kick) the second half kick; ledger: D_d, W_g.
-  void gather_damp_kick(bool kick);
+  // The force phase on one block of kParticleBlock particles (step.cpp).
+  struct ForceMode {
+    bool damped;  // the local damping's terms are computed (else they are all +0)
+    bool kick;    // the second half kick
+  };
+  void force_block(std::size_t b, ForceMode mode);
+  template <bool Damped, bool Ledger> void force_block_as(std::size_t b, bool kick);
   void book_keeping();  // step.cpp: boundary work, wall response stiffness, ledger dissipation
   void relax_fire();  // fire.cpp
 
@@ -176,9 +185,14 @@ class Simulation {
   };
   void rebuild_tables(const BuildFrame& at, const PairHistory& pair_history,
                       const std::vector<ContactRecord>& wall_history);
-  template <bool Ledger, bool Dashpots> void evaluate_pairs(double dt_eval);  // forces.cpp
-  template <int W, bool Ledger, bool Dashpots> void evaluate_pairs_on(double dt_eval, bool stream_rows);
-  template <bool Ledger> void evaluate_walls(double dt_eval);
+  // The pair pass and the wall pass over one thread's share of their tables' blocks
+  // (forces.cpp); each returns whether an overlap exceeded the blow-up limit.
+  bool pair_share(Share share, double dt_eval);
+  template <bool Ledger, bool Dashpots> bool pair_share_as(Share share, double dt_eval);
+  template <int W, bool Ledger, bool Dashpots>
+  bool pair_share_on(Share share, double dt_eval, bool stream_rows);
+  bool wall_share(Share share, double dt_eval);
+  template <bool Ledger> bool wall_share_as(Share share, double dt_eval);
   void sum_wall_forces();
   void check_blow_up_particles() const;   // checks.cpp
   // Non-finite state, or moving more than max_step_fraction of its radius in one step
@@ -232,14 +246,14 @@ class Simulation {
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
   bool overlap_blown_ = false;
-  bool damping_zero_ = false;  // P_.damping_force / damping_torque hold only +0 (set by gather_damp_kick)
+  bool damping_zero_ = false;  // P_.damping_force / damping_torque hold only +0 (set by contacts_and_forces)
   mutable EnergyLedger ledger_;  // mutable: its current-state fields are refreshed when read
   struct DampingWork {
     double dissipated = 0.0;  // D_d of one block of particles this step [J]
     double gravity = 0.0;     // W_g of one block of particles this step [J]
   };
-  std::vector<DampingWork> damping_work_;  // per-block sums of gather_damp_kick
-  std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of evaluate_pairs
+  std::vector<DampingWork> damping_work_;  // per-block sums of force_block
+  std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of pair_share
   // The threads' shares of the blocks of the pair pass, the wall pass and the force phase
   // (not part of the state: any split gives the same bits).
   ThreadSplit pair_split_, gather_split_, wall_split_;

@@ -1,10 +1,14 @@
 // One time step of the engine, as named phases (velocity Verlet; see simulation.hpp).
 
 #include "core/parallel.hpp"
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstdint>
 #include <cmath>
+#include <thread>
 #include <type_traits>
 
 #include "core/pack.hpp"
@@ -27,11 +31,11 @@ void Simulation::step_once() {
   clock.lap(&PhaseTimes::integrate);
   update_neighbours();      // Verlet rebuild (+ Morton re-sort) when moved > skin/2
   clock.lap(&PhaseTimes::neighbours);
-  evaluate_contacts(cfg_.dt);  // contact law per pair and wall contact → contact arrays
-  clock.lap(&PhaseTimes::contacts);
-  gather_damp_kick(true);   // per-particle sums in fixed id order, local damping, v += a Δt/2
+  // contact law per wall contact and pair → contact arrays; then per particle the sums in
+  // fixed id order, local damping, v += a Δt/2 — one parallel region
+  const double law_s = contacts_and_forces(cfg_.dt, true);
   if (cfg_.fire.enabled) relax_fire();  // FIRE: velocities turned towards the forces, or zeroed
-  clock.lap(&PhaseTimes::forces);
+  clock.lap_split(&PhaseTimes::contacts, law_s, &PhaseTimes::forces);
   book_keeping();           // boundary work, the walls' response stiffness, the ledger's dissipation
   clock.lap(&PhaseTimes::book_keeping);
 }
@@ -181,27 +185,31 @@ inline void Simulation::prefetch_contact_forces(std::size_t p) const {
 }
 
 namespace {
-// Particles per block of the ledger's damping sums: fixed (independent of the thread count, so
-// the sums have the same bits at any thread count) and small enough to balance two threads.
-inline constexpr std::size_t kParticleBlock = 256;
 inline constexpr std::size_t kPrefetchAhead = 8;  // particles
 }  // namespace
 
-// The force phase, per particle in one parallel pass: the contact force and moment summed in
-// the fixed order of sum_contact_forces (+ gravity), the local damping F_d = −α|F| sign(v),
-// M_d = −α|M| sign(ω), and (kick) the second half kick v += (F + F_d)/m Δt/2,
-// ω += (M + M_d)/I Δt/2. With the ledger, also D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ
-// (Δx = v Δt, Δθ = ω Δt: the half-step velocities that moved the particles) and W_g = m g·Δx,
-// summed in fixed blocks of particles. Without local damping (α = 0) the damping terms are exact
-// zeros: once the arrays hold only zeros they are neither computed, stored nor added
-// (F + (±0) = F: the same bits, F never being −0).
-void Simulation::gather_damp_kick(bool kick) {
+// The force phase on particles [b kParticleBlock, (b + 1) kParticleBlock) ∩ [0, N), per
+// particle: the contact force and moment summed in the fixed order of sum_contact_forces
+// (+ gravity), the local damping F_d = −α|F| sign(v), M_d = −α|M| sign(ω), and (kick) the
+// second half kick v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2. With the ledger, also
+// D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ (Δx = v Δt, Δθ = ω Δt: the half-step velocities
+// that moved the particles) and W_g = m g·Δx, summed into the block's slot (the same bits at
+// any thread count). Without local damping (α = 0) the damping terms are exact zeros: once
+// the arrays hold only zeros they are neither computed, stored nor added (F + (±0) = F: the
+// same bits, F never being −0).
+void Simulation::force_block(const std::size_t b, const ForceMode mode) {
+  if (cfg_.ledger)
+    mode.damped ? force_block_as<true, true>(b, mode.kick) : force_block_as<false, true>(b, mode.kick);
+  else
+    mode.damped ? force_block_as<true, false>(b, mode.kick)
+                : force_block_as<false, false>(b, mode.kick);
+}
+
+template <bool Damped, bool Ledger>
+void Simulation::force_block_as(const std::size_t b, const bool kick) {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
   const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt, dt = cfg_.dt;
-  const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
-  std::vector<DampingWork>& work = damping_work_;
-  work.assign(cfg_.ledger ? blocks : 0, DampingWork{});
   // Raw pointers: the stores through them cannot alias the vectors' own bookkeeping.
   Vec3* const force_out = P_.force.data();
   Vec3* const torque_out = P_.torque.data();
@@ -212,10 +220,9 @@ void Simulation::gather_damp_kick(bool kick) {
   const double* const mass = P_.mass.data();
   const double* const inv_mass = P_.inv_mass.data();
   const double* const inv_inertia = P_.inv_inertia.data();
-  DampingWork* const work_out = work.data();
-  // Particles p .. p + width(S) − 1 of a block, their contact sums taken: the local damping,
-  // the ledger's terms (added lane by lane, in particle order) and the second half-kick.
-  auto finish = [&]<bool Damped, bool Ledger, class S>(std::size_t p, DampingWork& sum) {
+  // Particles p .. p + width(S) − 1, their contact sums taken: the local damping, the
+  // ledger's terms (added lane by lane, in particle order) and the second half-kick.
+  auto finish = [&]<class S>(std::size_t p, DampingWork& sum) {
     using V = VecOf<S>;
     const V force = vecs_at<S>(force_out + p), m = vecs_at<S>(torque_out + p);
     const V vp = vecs_at<S>(v + p), wp = vecs_at<S>(w + p);
@@ -246,51 +253,132 @@ void Simulation::gather_damp_kick(bool kick) {
       put_vecs<S>(w + p, wk);
     }
   };
-  // Whole blocks per thread, balanced by busy time (thread_split.hpp).
-  auto pass = [&]<bool Damped, bool Ledger>() {
-    gather_split_.run(blocks, n >= parallel_min_items(), [&](const Share share) {
-      for (std::size_t b = share.begin; b < share.end; ++b) {
-        DampingWork sum;
-        const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
-        for (std::size_t p = begin; p < end; ++p) {
-          // the same block, so the same thread
-          if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
-          Vec3 f, m;
-          sum_contact_forces(p, f, m);
-          force_out[p] = f + g * mass[p];
-          torque_out[p] = m;
-        }
-        // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
-        constexpr std::size_t W = kPackWidth;
-        static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
-        std::size_t p = begin;
-        if constexpr (W > 1)
-          for (; p + W <= end; p += W)
-            finish.template operator()<Damped, Ledger, Pack<W>>(p, sum);
-        for (; p < end; ++p) finish.template operator()<Damped, Ledger, double>(p, sum);
-        if constexpr (Ledger) work_out[b] = sum;
-      }
-      return false;
-    });
-  };
+  DampingWork sum;
+  const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
+  for (std::size_t p = begin; p < end; ++p) {
+    if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
+    Vec3 f, m;
+    sum_contact_forces(p, f, m);
+    force_out[p] = f + g * mass[p];
+    torque_out[p] = m;
+  }
+  // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
+  constexpr std::size_t W = kPackWidth;
+  static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
+  std::size_t p = begin;
+  if constexpr (W > 1)
+    for (; p + W <= end; p += W) finish.template operator()<Pack<W>>(p, sum);
+  for (; p < end; ++p) finish.template operator()<double>(p, sum);
+  if constexpr (Ledger) damping_work_[b] = sum;
+}
+
+namespace {
+// Waits until `count` reaches `target` (release increments by the other threads): a short
+// spin, then the processor is given up between looks (a shared machine may have preempted the
+// thread waited for).
+void wait_until(const std::atomic<int>& count, const int target) {
+  for (int spins = 0; count.load(std::memory_order_acquire) < target; ++spins) {
+    if (spins < 4096) spin_pause();
+    else std::this_thread::yield();
+  }
+}
+// The seconds since `t0` (omp_get_wtime).
+double since(const double t0) { return omp_get_wtime() - t0; }
+}  // namespace
+
+// Every wall contact and candidate pair through the contact law, then the force phase of
+// every particle (force_block), in one parallel region. Each thread takes its share of the
+// wall table, then of the pair table, then of the particles (three ThreadSplits, each
+// balanced by its own busy time, thread_split.hpp). A block of particles is summed once the
+// pairs of its particles are evaluated — its sums read their outputs and its kick changes
+// the velocities they read — and once every wall contact is (the wall pass reads any
+// particle): first the blocks whose pairs all lie in this thread's own share of the pair
+// table, then, when every thread has evaluated its share, the others. So the threads do not
+// wait for each other between the contact law and the sums, but only where their work
+// meets. Any split gives the same bits.
+double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
+  overlap_blown_ = false;
+  const std::size_t np = P_.size(), npairs = pairs_.size(), nwall = wall_contacts_.size();
+  const std::size_t pair_blocks = (npairs + kReductionBlock - 1) / kReductionBlock;
+  const std::size_t wall_blocks = (nwall + kPackWidth - 1) / kPackWidth;
+  const std::size_t particle_blocks = (np + kParticleBlock - 1) / kParticleBlock;
+  if (cfg_.ledger) pair_dissipation_blocks_.assign(pair_blocks, contact::Dissipation{});
+  damping_work_.assign(cfg_.ledger ? particle_blocks : 0, DampingWork{});
   // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the
   // ledger's trapezoid takes the old terms' half); from then on the terms are skipped.
-  const bool damped = alpha != 0.0 || !damping_zero_;
-  if (cfg_.ledger)
-    damped ? pass.template operator()<true, true>() : pass.template operator()<false, true>();
-  else
-    damped ? pass.template operator()<true, false>() : pass.template operator()<false, false>();
-  damping_zero_ = alpha == 0.0;
+  const ForceMode mode{cfg_.local_damping != 0.0 || !damping_zero_, kick};
+  // Which passes are worth sharing (core/parallel.hpp). A wall contact is a whole evaluation
+  // of the law, so a few hundred of them are (a lab sample of 10,000 spheres has about 3000
+  // wall candidates); the touching ones are unevenly spread over the table.
+  constexpr std::size_t kWallsShareFrom = 512;
+  const bool share_walls = nwall >= std::min(kWallsShareFrom, parallel_min_items());
+  const bool share_pairs = npairs >= parallel_min_items();
+  const bool share_forces = np >= parallel_min_items();
+  const bool parallel = share_walls || share_pairs || share_forces;
+  const int team = parallel ? omp_get_max_threads() : 1;
+  if (share_walls) wall_split_.prepare(team);
+  if (share_pairs) pair_split_.prepare(team);
+  if (share_forces) gather_split_.prepare(team);
+  const std::vector<std::uint32_t>& first = pairs_.first_pair_block;
+  const std::vector<std::uint32_t>& last = pairs_.last_pair_block;
+  const bool indexed = first.size() == particle_blocks;
+  std::atomic<int> walls_done{0}, pairs_done{0};
+  double law_s = 0.0;  // the first thread's time in the contact law
+  int bad = 0;
+#pragma omp parallel reduction(| : bad) if (parallel)
+  {
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+    // A pass not shared is the first thread's.
+    auto share = [&](const ThreadSplit& split, std::size_t blocks, bool shared) -> Share {
+      if (shared) return split.share(blocks, threads, me);
+      return me == 0 ? Share{0, blocks} : Share{blocks, blocks};
+    };
+    const double t0 = omp_get_wtime();
+    const Share walls = share(wall_split_, wall_blocks, share_walls);
+    bad |= wall_share(walls, dt_eval) ? 1 : 0;
+    if (share_walls) wall_split_.record(threads, me, since(t0));
+    walls_done.fetch_add(1, std::memory_order_release);
+    const double t1 = omp_get_wtime();
+    const Share pairs = share(pair_split_, pair_blocks, share_pairs);
+    bad |= pair_share(pairs, dt_eval) ? 1 : 0;
+    if (share_pairs) pair_split_.record(threads, me, since(t1));
+    pairs_done.fetch_add(1, std::memory_order_release);
+    if (me == 0) law_s = since(t0);
+    // The force phase: first the blocks whose pairs this thread has evaluated itself.
+    const Share mine = share(gather_split_, particle_blocks, share_forces);
+    auto own = [&](std::size_t b) {
+      return indexed && (first[b] > last[b] || (first[b] >= pairs.begin && last[b] < pairs.end));
+    };
+    wait_until(walls_done, threads);
+    double busy = 0.0;
+    double t2 = omp_get_wtime();
+    for (std::size_t b = mine.begin; b < mine.end; ++b)
+      if (own(b)) force_block(b, mode);
+    busy += since(t2);
+    wait_until(pairs_done, threads);
+    t2 = omp_get_wtime();
+    for (std::size_t b = mine.begin; b < mine.end; ++b)
+      if (!own(b)) force_block(b, mode);
+    busy += since(t2);
+    if (share_forces) gather_split_.record(threads, me, busy);
+  }
+  if (share_walls) wall_split_.update();
+  if (share_pairs) pair_split_.update();
+  if (share_forces) gather_split_.update();
+  overlap_blown_ = bad != 0;
+  if (overlap_blown_) report_overlap_blow_up();
+  damping_zero_ = cfg_.local_damping == 0.0;
   sum_wall_forces();
   if (cfg_.ledger && step_ > 0) {  // the setup evaluation moves nothing
     DampingWork total;
-    for (const DampingWork& part : work) {
+    for (const DampingWork& part : damping_work_) {
       total.dissipated += part.dissipated;
       total.gravity += part.gravity;
     }
     ledger_.D_damp += total.dissipated;
     ledger_.W_g += total.gravity;
   }
+  return law_s;
 }
 
 Simulation::AffineMap Simulation::move_walls() {
@@ -328,21 +416,6 @@ void Simulation::update_neighbours() {
     rebuild_neighbours(true);
     check_time_step();  // with the contacts carried over (cheap: rebuilds are rare)
   }
-}
-
-void Simulation::evaluate_contacts(double dt_eval) {
-  overlap_blown_ = false;
-  // The law's variant is chosen once per pass: ledger on/off, dashpots on/off (every
-  // contact's c_n, c_s, c_r, c_t derive from the model's c_n, c_s).
-  const bool dashpots = cfg_.model.c_n > 0.0 || cfg_.model.c_s > 0.0;
-  if (cfg_.ledger) {
-    dashpots ? evaluate_pairs<true, true>(dt_eval) : evaluate_pairs<true, false>(dt_eval);
-    evaluate_walls<true>(dt_eval);
-  } else {
-    dashpots ? evaluate_pairs<false, true>(dt_eval) : evaluate_pairs<false, false>(dt_eval);
-    evaluate_walls<false>(dt_eval);
-  }
-  if (overlap_blown_) report_overlap_blow_up();
 }
 
 void Simulation::book_keeping() {

@@ -13,6 +13,7 @@
 
 #include "core/parallel.hpp"
 #include "engine/contact_table.hpp"
+#include "engine/reduction.hpp"
 
 namespace granlab::engine {
 namespace {
@@ -210,6 +211,37 @@ TEST_P(PairTableRebuild, KeepsEveryContactWhenNothingMoved) {
   EXPECT_EQ(again.inc, before.inc);
   EXPECT_EQ(again.find(again.j[5], again.i[5], ids), 5u);  // either order of the two
   EXPECT_EQ(again.find(0, 100, ids), again.size());        // no such candidate
+}
+
+TEST_P(PairTableRebuild, BoundsEachBlockOfParticlesByTheBlocksOfItsPairs) {
+  // Enough particles and pairs for several blocks of each (kParticleBlock, kReductionBlock):
+  // each particle's pairs, on both sides, lie in its block's [first, last] pair blocks, and
+  // the bounds are reached; a block without pairs has first > last.
+  constexpr std::uint32_t n = 1600;
+  std::vector<ParticleId> ids(n);
+  for (std::uint32_t k = 0; k < n; ++k) ids[k] = (k * 389) % n;  // memory order ≠ id order
+  std::vector<Pair> pairs;
+  for (const Pair& q : candidates(n))
+    if (q.a < 1000 || q.a >= 1300) pairs.push_back(q);  // particles 1008 .. 1299 have none
+  PairTable t;
+  t.rebuild(pairs, ids, PairHistory{{}, nullptr, {}});
+  const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
+  ASSERT_EQ(t.first_pair_block.size(), blocks);
+  ASSERT_EQ(t.last_pair_block.size(), blocks);
+  ASSERT_GE(t.size(), 3 * kReductionBlock);
+  std::vector<std::uint32_t> lo(blocks, UINT32_MAX), hi(blocks, 0);
+  for (std::size_t k = 0; k < t.size(); ++k)
+    for (const std::uint32_t p : {t.i[k], t.j[k]}) {
+      const std::size_t b = p / kParticleBlock;
+      const auto pb = static_cast<std::uint32_t>(k / kReductionBlock);
+      lo[b] = std::min(lo[b], pb);
+      hi[b] = std::max(hi[b], pb);
+    }
+  EXPECT_EQ(t.first_pair_block, lo);
+  EXPECT_EQ(t.last_pair_block, hi);
+  EXPECT_GT(t.first_pair_block[4], t.last_pair_block[4]);  // particles 1024 .. 1279: none
+  EXPECT_LE(t.first_pair_block[0], t.last_pair_block[0]);
+  EXPECT_GT(t.first_pair_block[blocks - 1], 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, PairTableRebuild, ::testing::Values(1, 2));

@@ -28,11 +28,11 @@ struct Outcome {
 // alpha < 0: the config's local damping throughout; else alpha for the first third, none for
 // the second, alpha again for the last (the undamped path skips the damping terms).
 Outcome scenario(int threads, bool ledger, int sort_every, std::int64_t steps = 300,
-                 double alpha = -1.0, double skin = 2e-6) {
+                 double alpha = -1.0, double skin = 2e-6, int edge = 7) {
   omp_set_num_threads(threads);
   parallel_min_items() = 0;  // parallel regions even for this small system
   testing::Lattice L;
-  L.nx = L.ny = L.nz = 7;
+  L.nx = L.ny = L.nz = edge;
   L.spacing = 2.02e-4;
   L.speed = 5e-5;
   L.spin = 0.5;
@@ -82,6 +82,22 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   EXPECT_EQ(a.ledger.W, b.ledger.W);
   EXPECT_EQ(a.ledger.D_damp, b.ledger.D_damp);
   EXPECT_EQ(a.ledger.elastic.total(), b.ledger.elastic.total());
+}
+
+TEST(Determinism, ThreeThreadsOverManyBlocksGiveTheBitsOfOne) {
+  // 2197 spheres: 9 blocks of particles and several of pairs, so that each thread of two or
+  // three sums blocks whose pairs it evaluated itself and blocks whose pairs another thread
+  // evaluated (contacts_and_forces), with the shares moving from step to step.
+  const Outcome a = scenario(1, true, 20, 150, -1.0, 2e-6, 13);
+  const Outcome b = scenario(2, true, 20, 150, -1.0, 2e-6, 13);
+  const Outcome c = scenario(3, true, 20, 150, -1.0, 2e-6, 13);
+  EXPECT_GT(a.builds, 1);
+  EXPECT_TRUE(testing::identical(a.snap, b.snap));
+  EXPECT_TRUE(testing::identical(a.snap, c.snap));
+  EXPECT_EQ(a.wall_force, c.wall_force);
+  EXPECT_EQ(a.ledger.W, c.ledger.W);
+  EXPECT_EQ(a.ledger.D_damp, c.ledger.D_damp);
+  EXPECT_EQ(a.ledger.elastic.total(), c.ledger.elastic.total());
 }
 
 TEST(Determinism, RepeatGivesIdenticalBits) {
