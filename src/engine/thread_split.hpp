@@ -5,8 +5,8 @@
 // particles are evaluated by one thread and summed by the other, each reading what the other
 // core wrote last (docs/engine.md, "Threads"). Any split gives the same bits (each block's
 // results and sums do not depend on which thread runs it), so this changes only the speed.
-
-#include <omp.h>
+// The passes of a step use it inside their parallel region (step.cpp, contacts_and_forces):
+// prepare before the region, share and record in it, update after it.
 
 #include <algorithm>
 #include <cstddef>
@@ -69,23 +69,6 @@ class ThreadSplit {
       const double shift = kGain * (b - a) / (a + b) * 0.5 * width;
       cut_[t] = std::clamp(cut_[t] + shift, lo, hi);
     }
-  }
-  // One pass: body(share) on every thread of a parallel region (one thread when !parallel),
-  // each on its share of `blocks`, timed, and the boundaries moved after it. Returns whether
-  // any body returned true.
-  template <class Body>
-  bool run(std::size_t blocks, bool parallel, Body&& body) {
-    if (parallel) prepare(omp_get_max_threads());
-    int any = 0;
-#pragma omp parallel reduction(| : any) if (parallel)
-    {
-      const double start = omp_get_wtime();
-      const int threads = omp_get_num_threads(), me = omp_get_thread_num();
-      any |= body(share(blocks, threads, me)) ? 1 : 0;
-      record(threads, me, omp_get_wtime() - start);
-    }
-    if (parallel) update();
-    return any != 0;
   }
   // The boundaries as fractions of the blocks (for tests and reports).
   const std::vector<double>& cuts() const { return cut_; }
