@@ -26,10 +26,13 @@ using granlab::testing::write_file;
 
 namespace {
 
-// Two runs of a shear long enough (about 5 s each) to be killed while running.
+// Two runs of a shear long enough to be killed while running: at a third of the tiny test's
+// usual rate, about 4 s each on one core of the project's machines (at its usual rate they
+// took 1–2 s, too close to the 1.5 s the test waits before its signal).
 void write_campaign(const fs::path& dir) {
   write_file(dir / "tiny.toml",
-             granlab::testing::tiny_lab_config("ctc", "0.3", "snapshot_strains = []\nfigures = false\n"));
+             granlab::testing::tiny_lab_config("ctc", "0.3", "snapshot_strains = []\nfigures = false\n",
+                                               "1.5e-4"));
   write_file(dir / "c.toml",
              "[campaign]\nname = \"kill\"\njobs = 2\n[base]\nfile = \"tiny.toml\"\n"
              "[matrix]\n\"model.beta\" = [0.0, 0.3]\n");
