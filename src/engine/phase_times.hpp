@@ -2,6 +2,7 @@
 // Wall-clock time spent in each phase of the time step (step.cpp), for benchmarks and
 // profiles. Off by default: then a step reads no clock.
 
+#include <algorithm>
 #include <chrono>
 
 namespace granlab::engine {
@@ -35,7 +36,7 @@ class PhaseClock {
     if (!t_) return;
     const auto now = std::chrono::steady_clock::now();
     const double all = std::chrono::duration<double>(now - last_).count();
-    const double a = first_seconds < all ? first_seconds : all;
+    const double a = std::min(first_seconds, all);
     t_->*first += a;
     t_->*second += all - a;
     last_ = now;

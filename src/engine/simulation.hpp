@@ -245,7 +245,6 @@ class Simulation {
   double skin_ = 0.0;
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
-  bool overlap_blown_ = false;
   bool damping_zero_ = false;  // P_.damping_force / damping_torque hold only +0 (set by contacts_and_forces)
   mutable EnergyLedger ledger_;  // mutable: its current-state fields are refreshed when read
   struct DampingWork {

@@ -297,7 +297,6 @@ double since(const double t0) { return omp_get_wtime() - t0; }
 // wait for each other between the contact law and the sums, but only where their work
 // meets. Any split gives the same bits.
 double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
-  overlap_blown_ = false;
   const std::size_t np = P_.size(), npairs = pairs_.size(), nwall = wall_contacts_.size();
   const std::size_t pair_blocks = (npairs + kReductionBlock - 1) / kReductionBlock;
   const std::size_t wall_blocks = (nwall + kPackWidth - 1) / kPackWidth;
@@ -324,7 +323,7 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   const bool indexed = first.size() == particle_blocks;
   std::atomic<int> walls_done{0}, pairs_done{0};
   double law_s = 0.0;  // the first thread's time in the contact law
-  int bad = 0;
+  int bad = 0;  // an overlap exceeded the blow-up limit
 #pragma omp parallel reduction(| : bad) if (parallel)
   {
     const int threads = omp_get_num_threads(), me = omp_get_thread_num();
@@ -365,8 +364,7 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   if (share_walls) wall_split_.update();
   if (share_pairs) pair_split_.update();
   if (share_forces) gather_split_.update();
-  overlap_blown_ = bad != 0;
-  if (overlap_blown_) report_overlap_blow_up();
+  if (bad) report_overlap_blow_up();
   damping_zero_ = cfg_.local_damping == 0.0;
   sum_wall_forces();
   if (cfg_.ledger && step_ > 0) {  // the setup evaluation moves nothing
