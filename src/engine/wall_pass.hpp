@@ -3,8 +3,9 @@
 // table): the gap test, the contact bookkeeping (a contact that opened loses its history, a new
 // one gets its parameters once), and the contact law (src/contact) for one touching contact or
 // for W touching ones at once on packs of W lanes (core/pack.hpp), which gives each contact
-// the bits of the one-contact law; and wall_range, the loop over a range of the table, which
-// collects the touching entries W at a time. Internal to the engine; a header so that the pack
+// the bits of the one-contact law; WallBatch, which collects the touching entries pushed to it
+// W at a time; and wall_range, the loop over a range of the table that pushes each entry.
+// Internal to the engine; a header so that the pack
 // path can be tested entry by entry against the one-contact path
 // (tests/engine/test_wall_pass.cpp).
 
@@ -112,33 +113,51 @@ struct WallPass {
   }
 };
 
-// Entries [begin, end) of the wall table: the gap test and the bookkeeping of each, and the
-// law on the touching ones, W at a time in table order (the last fewer than W one by one).
-// Returns whether an overlap exceeded the blow-up limit.
+// Wall-table entries in any order, one push(k) each: the gap test and the bookkeeping of
+// each, and the law on the touching ones, W at a time in the order pushed (finish: the last
+// fewer than W one by one). Each entry's results are its own (the same bits in any pack).
 template <int W, bool Ledger>
-bool wall_range(const WallPass<W, Ledger>& pass, std::size_t begin, std::size_t end) {
-  bool bad = false;
-  std::uint32_t lanes[W > 1 ? W : 1];  // the touching entries not yet evaluated, and their gaps
-  double gaps[W > 1 ? W : 1];
-  int filled = 0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const double g = pass.gap(k);
-    const bool touching = pass.touching(k, g);
-    pass.track(k, touching);
-    if (!touching) continue;
+class WallBatch {
+ public:
+  explicit WallBatch(const WallPass<W, Ledger>& pass) : pass_(pass) {}
+  void push(std::size_t k) {
+    const double g = pass_.gap(k);
+    const bool touching = pass_.touching(k, g);
+    pass_.track(k, touching);
+    if (!touching) return;
     if constexpr (W > 1) {
-      lanes[filled] = static_cast<std::uint32_t>(k);
-      gaps[filled++] = g;
-      if (filled == W) {
-        bad = pass.pack(lanes, gaps) || bad;
-        filled = 0;
+      lanes_[filled_] = static_cast<std::uint32_t>(k);
+      gaps_[filled_++] = g;
+      if (filled_ == W) {
+        bad_ = pass_.pack(lanes_, gaps_) || bad_;
+        filled_ = 0;
       }
     } else {
-      bad = pass.one(k, g) || bad;
+      bad_ = pass_.one(k, g) || bad_;
     }
   }
-  for (int l = 0; l < filled; ++l) bad = pass.one(lanes[l], gaps[l]) || bad;
-  return bad;
+  // Evaluates what is left; returns whether an overlap exceeded the blow-up limit.
+  bool finish() {
+    for (int l = 0; l < filled_; ++l) bad_ = pass_.one(lanes_[l], gaps_[l]) || bad_;
+    filled_ = 0;
+    return bad_;
+  }
+
+ private:
+  const WallPass<W, Ledger>& pass_;
+  std::uint32_t lanes_[W > 1 ? W : 1];  // the touching entries not yet evaluated, and their gaps
+  double gaps_[W > 1 ? W : 1];
+  int filled_ = 0;
+  bool bad_ = false;
+};
+
+// Entries [begin, end) of the wall table, in table order (WallBatch). Returns whether an
+// overlap exceeded the blow-up limit.
+template <int W, bool Ledger>
+bool wall_range(const WallPass<W, Ledger>& pass, std::size_t begin, std::size_t end) {
+  WallBatch<W, Ledger> batch(pass);
+  for (std::size_t k = begin; k < end; ++k) batch.push(k);
+  return batch.finish();
 }
 
 }  // namespace granlab::engine
