@@ -295,6 +295,13 @@ template <int W, class Index>
     return {Pack<4>((D)_mm256_unpacklo_pd(A, B)), Pack<4>((D)_mm256_unpackhi_pd(A, B)),
             Pack<4>::from_lanes([&](int l) { return a[idx[l]].z; })};
   }
+  if constexpr (W == 8) {  // two halves of 4 as above, joined lane by lane
+    const VecPack<4> lo = gather<4>(a, idx), hi = gather<4>(a, idx + 4);
+    auto join = [](const Pack<4>& p, const Pack<4>& q) {
+      return Pack<8>(__builtin_shufflevector(p.v, q.v, 0, 1, 2, 3, 4, 5, 6, 7));
+    };
+    return {join(lo.x, hi.x), join(lo.y, hi.y), join(lo.z, hi.z)};
+  }
 #endif
   return {Pack<W>::from_lanes([&](int l) { return a[idx[l]].x; }),
           Pack<W>::from_lanes([&](int l) { return a[idx[l]].y; }),
