@@ -277,6 +277,17 @@ struct LaneOps<VecPack<W>> {
   }
 };
 
+// Two packs of 4 lanes as one of 8 (a's lanes first), and the two halves of a pack of 8.
+[[gnu::always_inline]] inline Pack<8> join(const Pack<4>& a, const Pack<4>& b) {
+  return Pack<8>(__builtin_shufflevector(a.v, b.v, 0, 1, 2, 3, 4, 5, 6, 7));
+}
+[[gnu::always_inline]] inline Pack<4> low_half(const Pack<8>& p) {
+  return Pack<4>(__builtin_shufflevector(p.v, p.v, 0, 1, 2, 3));
+}
+[[gnu::always_inline]] inline Pack<4> high_half(const Pack<8>& p) {
+  return Pack<4>(__builtin_shufflevector(p.v, p.v, 4, 5, 6, 7));
+}
+
 // --- gathers: W entries of an array (a transposing load) ----------------------------------------
 // a[idx[0..W-1]].
 template <int W, class Index>
@@ -297,9 +308,6 @@ template <int W, class Index>
   }
   if constexpr (W == 8) {  // two halves of 4 as above, joined lane by lane
     const VecPack<4> lo = gather<4>(a, idx), hi = gather<4>(a, idx + 4);
-    auto join = [](const Pack<4>& p, const Pack<4>& q) {
-      return Pack<8>(__builtin_shufflevector(p.v, q.v, 0, 1, 2, 3, 4, 5, 6, 7));
-    };
     return {join(lo.x, hi.x), join(lo.y, hi.y), join(lo.z, hi.z)};
   }
 #endif
@@ -364,16 +372,6 @@ template <int W>
 template <int W>
 [[gnu::always_inline]] inline void store(double* a, const Pack<W>& p) {
   std::memcpy(a, &p.v, sizeof(double) * W);
-}
-// Two packs of 4 lanes as one of 8 (a's lanes first), and the two halves of a pack of 8.
-[[gnu::always_inline]] inline Pack<8> join(const Pack<4>& a, const Pack<4>& b) {
-  return Pack<8>(__builtin_shufflevector(a.v, b.v, 0, 1, 2, 3, 4, 5, 6, 7));
-}
-[[gnu::always_inline]] inline Pack<4> low_half(const Pack<8>& p) {
-  return Pack<4>(__builtin_shufflevector(p.v, p.v, 0, 1, 2, 3));
-}
-[[gnu::always_inline]] inline Pack<4> high_half(const Pack<8>& p) {
-  return Pack<4>(__builtin_shufflevector(p.v, p.v, 4, 5, 6, 7));
 }
 
 }  // namespace granlab
