@@ -55,7 +55,7 @@ void Simulation::report_overlap_blow_up() const {
                   std::to_string(P_.id[j]) + " exceeds " + fmt(frac) +
                   " of the smaller radius " + fmt(r) + " m; reduce dt or wall speeds");
   }
-  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+  for (const std::uint32_t k : wall_contacts_.by_id) {  // the first by (particle id, wall)
     if (!wall_contacts_.active[k]) continue;
     const std::uint32_t i = wall_contacts_.p[k];
     const auto id = static_cast<walls::WallId>(wall_contacts_.wall[k]);

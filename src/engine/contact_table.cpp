@@ -48,6 +48,8 @@ std::vector<ContactRecord> PairTable::records(std::span<const ParticleId> ids) c
 void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const ParticleId> ids,
                         const PairHistory& history) {
   const std::size_t n = pairs.size();
+  n_ = n;
+  domains_ = {};
   i.resize(n);
   j.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -90,17 +92,7 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
     inc_mid[p] = mid;
     for (auto e = first; e != last; ++e) *e >>= 1;  // keep the pair index only
   }
-  const std::size_t particle_blocks = (np + kParticleBlock - 1) / kParticleBlock;
-  first_pair_block.assign(particle_blocks, UINT32_MAX);
-  last_pair_block.assign(particle_blocks, 0);
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::size_t b = p / kParticleBlock;
-    for (std::uint32_t e = inc_start[p]; e < inc_start[p + 1]; ++e) {
-      const auto pb = static_cast<std::uint32_t>(inc[e] / kReductionBlock);
-      first_pair_block[b] = std::min(first_pair_block[b], pb);
-      last_pair_block[b] = std::max(last_pair_block[b], pb);
-    }
-  }
+  read = inc;
   act.assign(inc.size(), 0);
   act_mid.assign(np, 0);
   act_end.assign(np, 0);
@@ -142,15 +134,106 @@ void PairTable::copy_contact(std::size_t k, const PairTable& from, std::size_t k
   set_out(k, from.out_of(kf));
 }
 
+void PairTable::copy_entry(std::size_t to, std::size_t from) {
+  i[to] = i[from];
+  j[to] = j[from];
+  active[to] = active[from];
+  flags[to] = flags[from];
+  params[to] = params[from];
+  set_state(to, state_of(from));
+  set_out(to, out_of(from));
+}
+
 void PairTable::refresh_touching(std::size_t p) {
   std::uint32_t o = inc_start[p];
   for (std::uint32_t e = inc_start[p]; e < inc_mid[p]; ++e)
-    if (active[inc[e]]) act[o++] = inc[e];
+    if (active[read[e]]) act[o++] = read[e];
   act_mid[p] = o;
   for (std::uint32_t e = inc_mid[p]; e < inc_start[p + 1]; ++e)
-    if (active[inc[e]]) act[o++] = inc[e];
+    if (active[read[e]]) act[o++] = read[e];
   act_end[p] = o;
   stale[p] = 0;
+}
+
+void PairTable::arrange(const int threads, const std::span<const std::size_t> cut) {
+  const std::size_t n = n_, np = inc_start.size() - 1;
+  const std::size_t particle_blocks = (np + kParticleBlock - 1) / kParticleBlock;
+  const std::size_t pair_blocks = (n + kReductionBlock - 1) / kReductionBlock;
+  // The mirrors of an earlier arrangement go; the candidates keep their entries.
+  i.resize(n);
+  j.resize(n);
+  active.resize(n);
+  flags.resize(n);
+  params.resize(n);
+  columns.resize(n);
+  read = inc;
+  domains_ = {};
+  stale.assign(np, 1);  // every particle's lists filtered again from `read`
+  if (threads <= 1) return;
+  Domains& d = domains_;
+  d.threads = threads;
+  d.particle_block.assign(cut.begin(), cut.end());
+  std::vector<int> domain_of_block(particle_blocks, 0);
+  for (int t = 0; t < threads; ++t)
+    for (std::size_t b = cut[t]; b < cut[t + 1]; ++b) domain_of_block[b] = t;
+  auto domain = [&](std::uint32_t p) { return domain_of_block[p / kParticleBlock]; };
+  // The pair blocks: the table is in (a, b) order by blocks (a < b the particle indices), so
+  // the pairs whose a lies in the domains before thread t's are the first `before[t]`.
+  std::vector<std::size_t> before(threads + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) ++before[domain(std::min(i[k], j[k])) + 1];
+  d.pair_block.assign(threads + 1, 0);
+  for (int t = 1; t <= threads; ++t) {
+    before[t] += before[t - 1];
+    const std::size_t nearest = (before[t] + kReductionBlock / 2) / kReductionBlock;
+    d.pair_block[t] = std::clamp(nearest, d.pair_block[t - 1], pair_blocks);
+  }
+  d.pair_block[threads] = pair_blocks;
+  std::vector<int> owner_of_block(pair_blocks, 0);
+  for (int t = 0; t < threads; ++t)
+    for (std::size_t b = d.pair_block[t]; b < d.pair_block[t + 1]; ++b) owner_of_block[b] = t;
+  // Each thread's mirrors: the pairs another thread evaluates with a particle in its domain,
+  // in table order, the touching ones first (whole packs of them, as in the candidates'
+  // blocks). A particle read by a thread other than its own waits.
+  std::vector<std::vector<std::uint32_t>> mirrored(threads);
+  d.waits.assign(particle_blocks, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int owner = owner_of_block[k / kReductionBlock], di = domain(i[k]), dj = domain(j[k]);
+    if (di != owner) mirrored[di].push_back(static_cast<std::uint32_t>(k));
+    if (dj != owner && dj != di) mirrored[dj].push_back(static_cast<std::uint32_t>(k));
+    if (owner != di || dj != di) d.waits[i[k] / kParticleBlock] = 1;  // read by owner or dj
+    if (owner != dj || di != dj) d.waits[j[k] / kParticleBlock] = 1;
+  }
+  // Each thread's mirrors start on a multiple of kMirrorAlign: whole packs of any width.
+  constexpr std::size_t kMirrorAlign = 64;
+  auto aligned = [](std::size_t e) { return (e + kMirrorAlign - 1) / kMirrorAlign * kMirrorAlign; };
+  d.mirror.assign(threads, 0);
+  d.mirror_end.assign(threads, 0);
+  std::size_t end = n;
+  for (int t = 0; t < threads; ++t) {
+    std::stable_partition(mirrored[t].begin(), mirrored[t].end(),
+                          [&](std::uint32_t k) { return active[k] != 0; });
+    d.mirror[t] = mirrored[t].empty() ? end : aligned(end);
+    d.mirror_end[t] = d.mirror[t] + mirrored[t].size();
+    end = d.mirror_end[t];
+  }
+  // Entries between two threads' mirrors are never evaluated: inactive, particles 0 and 0.
+  i.resize(end, 0);
+  j.resize(end, 0);
+  active.resize(end, 0);
+  flags.resize(end, 0);
+  params.resize(end, {});
+  columns.resize(end);
+  for (int t = 0; t < threads; ++t)
+    for (std::size_t q = 0; q < mirrored[t].size(); ++q) {
+      const std::uint32_t k = mirrored[t][q];
+      const std::size_t m = d.mirror[t] + q;
+      copy_entry(m, k);
+      for (const std::uint32_t p : {i[k], j[k]}) {  // the endpoints in t's domain read m
+        if (domain(p) != t) continue;
+        for (std::uint32_t e = inc_start[p]; e < inc_start[p + 1]; ++e)
+          if (inc[e] == k) read[e] = static_cast<std::uint32_t>(m);
+      }
+    }
 }
 
 std::vector<ContactRecord> WallContactTable::records(std::span<const ParticleId> ids) const {
@@ -166,9 +249,7 @@ std::vector<ContactRecord> WallContactTable::records(std::span<const ParticleId>
 void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates,
                                std::span<const ParticleId> ids,
                                std::span<const ContactRecord> history) {
-  std::sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
-    return ids[x.first] != ids[y.first] ? ids[x.first] < ids[y.first] : x.second < y.second;
-  });
+  std::sort(candidates.begin(), candidates.end());  // by (index, wall)
   const std::size_t n = candidates.size();
   p.resize(n);
   wall.resize(n);
@@ -191,6 +272,18 @@ void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t
     first[p[k]] = static_cast<std::uint32_t>(k);
     ++count[p[k]];
   }
+  by_id.resize(n);
+  std::iota(by_id.begin(), by_id.end(), 0u);
+  std::sort(by_id.begin(), by_id.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return keys[x] < keys[y]; });
+}
+
+std::pair<std::size_t, std::size_t> WallContactTable::entries_of(std::uint32_t p_begin,
+                                                                 std::uint32_t p_end) const {
+  auto at = [&](std::uint32_t particle) {
+    return static_cast<std::size_t>(std::lower_bound(p.begin(), p.end(), particle) - p.begin());
+  };
+  return {at(p_begin), at(p_end)};
 }
 
 }  // namespace granlab::engine

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "contact/law.hpp"
@@ -93,6 +94,10 @@ struct PairColumns {
     state.assign(n);
     out.assign(n);
   }
+  void resize(std::size_t n) {  // the first entries keep their values
+    state.resize(n);
+    out.resize(n);
+  }
   // What one entry takes in the two [bytes].
   static constexpr std::size_t bytes_per_entry() {
     return sizeof(double) * (StateValues::count + ForceValues::count);
@@ -110,11 +115,30 @@ struct PairHistory {
   std::span<const std::uint32_t> new_index;
 };
 
+// How the particles and the pairs are shared among the threads of a team (PairTable::arrange;
+// docs/engine.md, "Threads"). Not part of the state: any arrangement gives the same bits.
+struct Domains {
+  int threads = 1;  // the team arranged for; 1: no domains, no mirrors
+  // Thread t's domain: the particle blocks (kParticleBlock) [particle_block[t],
+  // particle_block[t + 1]); it evaluates the wall contacts of these particles and takes their
+  // sums and kicks.
+  std::vector<std::size_t> particle_block;
+  // Thread t's pairs: the pair blocks (kReductionBlock) [pair_block[t], pair_block[t + 1]),
+  // those whose lower particle indices lie about in its domain (the table is in (a, b) order).
+  std::vector<std::size_t> pair_block;
+  // Thread t's mirrors: the entries [mirror[t], mirror_end[t]) past the candidates.
+  std::vector<std::size_t> mirror, mirror_end;
+  // Per particle block: some particle of it is read by another thread's pair pass, so its
+  // kick waits until every thread has evaluated its pairs.
+  std::vector<std::uint8_t> waits;
+};
+
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
 // the normal points from j to i (docs/contact-model.md, "Kinematics").
 class PairTable {
  public:
-  std::size_t size() const { return i.size(); }
+  // The candidates: entries [0, size()). With domains (arrange), mirrors follow them.
+  std::size_t size() const { return n_; }
 
   // The active contacts as records sorted by (id_a, id_b).
   std::vector<ContactRecord> records(std::span<const ParticleId> ids) const;
@@ -126,6 +150,7 @@ class PairTable {
   // The candidate joining particle indices a and b (either order), or size() if none.
   std::size_t find(std::uint32_t a, std::uint32_t b, std::span<const ParticleId> ids) const;
 
+  // Per entry (candidates, then mirrors):
   std::vector<std::uint32_t> i, j;             // particle indices
   std::vector<std::uint8_t> active;            // touching at the last evaluation
   std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
@@ -144,32 +169,50 @@ class PairTable {
   // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
   // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs
   // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]).
-  std::vector<std::uint32_t> inc_start, inc_mid, inc;
-  // The same lists with only the touching pairs, in the same places: act[inc_start[p] ..
-  // act_mid[p]) where p is j, act[act_mid[p] .. act_end[p]) where p is i. The per-particle sums
-  // read these: a pair not touching has out_of(k) = 0 exactly, so leaving it out gives the
-  // same bits, and it is a third of the candidates. When a pair opens or closes, the pair
-  // pass marks both its particles `stale`; refresh_touching(p) filters p's lists again
-  // (each particle by one thread; rebuild() marks every particle).
+  // read[e]: the entry whose outputs p's sums read for pair inc[e]: the pair itself, or its
+  // mirror in p's domain (arrange).
+  std::vector<std::uint32_t> inc_start, inc_mid, inc, read;
+  // The same lists with only the touching entries of `read`, in the same places:
+  // act[inc_start[p] .. act_mid[p]) where p is j, act[act_mid[p] .. act_end[p]) where p is i.
+  // The per-particle sums read these: a pair not touching has out_of(k) = 0 exactly, so
+  // leaving it out gives the same bits, and it is a third of the candidates. When a pair opens
+  // or closes, the pair pass marks both its particles `stale`; refresh_touching(p) filters p's
+  // lists again (each particle by the thread of its domain; rebuild() and arrange() mark every
+  // particle).
   std::vector<std::uint32_t> act, act_mid, act_end;
   std::vector<std::uint8_t> stale;
   void refresh_touching(std::size_t p);
-  // Per block of kParticleBlock particles (reduction.hpp): the first and the last block of
-  // kReductionBlock pairs that hold a pair of its particles (first > last: none). The force
-  // phase sums a block of particles once those pair blocks are evaluated, and no sooner,
-  // since it changes the velocities they read (step.cpp, contacts_and_forces).
-  std::vector<std::uint32_t> first_pair_block, last_pair_block;
+
+  // Arranges the table for a team of `threads` (1: no domains): thread t's domain is the
+  // particle blocks [cut[t], cut[t + 1]) (cut: threads + 1 values, from 0 to the number of
+  // particle blocks); its pairs are the pair blocks whose pairs' lower indices lie in its
+  // domain, the boundary block going to the nearer side. A pair evaluated by one thread with a
+  // particle in another thread's domain gets a mirror there: a copy of the entry (particles,
+  // parameters, history, outputs) past the candidates, which that thread evaluates at every
+  // step from the same inputs, so that it holds the same bits, and which its particle's sums
+  // read (`read`). So no thread reads outputs that another wrote in the same step; what
+  // crosses between the threads is only the positions, velocities and spins of the particles
+  // of the `waits` blocks. Mirrors take no part in the ledger (their primaries do) and are not
+  // among the candidates (size(), records()).
+  void arrange(int threads, std::span<const std::size_t> cut);
+  const Domains& domains() const { return domains_; }
 
  private:
   void copy_contact(std::size_t k, const PairTable& from, std::size_t kf);
+  void copy_entry(std::size_t to, std::size_t from);
+  std::size_t n_ = 0;
+  Domains domains_;
 };
 
-// Sphere–wall contacts, sorted by (particle id, wall). The normal is the wall's inward normal.
+// Sphere–wall contacts, stored by (particle index, wall): the contacts of a range of particles
+// (a thread's domain) are a range of the table. Every sum over them runs in (particle id,
+// wall) order, `by_id`, which does not depend on the particles' order in memory. The normal is
+// the wall's inward normal.
 class WallContactTable {
  public:
   std::size_t size() const { return p.size(); }
   std::vector<ContactRecord> records(std::span<const ParticleId> ids) const;
-  // Candidates (particle index, wall index) in any order; sorted here by (id, wall).
+  // Candidates (particle index, wall index) in any order; sorted here by (index, wall).
   void rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates,
                std::span<const ParticleId> ids, std::span<const ContactRecord> history);
 
@@ -187,6 +230,11 @@ class WallContactTable {
   // Per particle index, its wall contacts are entries [first[p], first[p] + count[p]).
   std::vector<std::uint32_t> first;
   std::vector<std::uint8_t> count;
+  // The entries in (particle id, wall) order: the order of the sums over them (the walls'
+  // forces, the ledger, the measurements).
+  std::vector<std::uint32_t> by_id;
+  // The entries [begin, end) whose particles lie in [p_begin, p_end).
+  std::pair<std::size_t, std::size_t> entries_of(std::uint32_t p_begin, std::uint32_t p_end) const;
 };
 
 }  // namespace granlab::engine

@@ -18,66 +18,82 @@
 
 namespace granlab::engine {
 
-// The pair pass over one thread's share of the table's blocks (kReductionBlock pairs each):
-// on packs of kPackWidth lanes, one block of the table each; or, where the build has wider
-// packs (kWidePackWidth: 8 lanes with AVX-512) and the table stays in the cache from one step
-// to the next, on packs of two blocks. The same bits either way (each lane has those of the
-// one-contact law). Measured on the project's machines (docs/benchmark.md): the wide packs
-// are 3–5 % faster with the 10k packing and the lab sample, and 8 lanes 6–13 % slower with
-// 40k, whose table streams from memory. The law's variant (ledger, dashpots) is chosen here,
-// once per share.
-bool Simulation::pair_share(const Share share, const double dt_eval) {
+// The pair pass over one thread's share of the table: its blocks of candidates
+// (kReductionBlock pairs each), then its mirrors (PairTable::arrange); it marks the opened and
+// closed contacts' particles of its domain `particles` (PairPass::stale). On packs of kPackWidth
+// lanes, one block of the table each; or, where the build has wider packs (kWidePackWidth: 8
+// lanes with AVX-512) and the table stays in the cache from one step to the next, on packs of
+// two blocks. The same bits either way (each lane has those of the one-contact law). Measured
+// on the project's machines (docs/benchmark.md): the wide packs are 3–5 % faster with the 10k
+// packing and the lab sample, and 8 lanes 6–13 % slower with 40k, whose table streams from
+// memory. The law's variant (ledger, dashpots) is chosen here, once per share.
+bool Simulation::pair_share(const Share blocks, const Share mirrors, const Share particles,
+                            const double dt_eval) {
   const bool dashpots = cfg_.model.c_n > 0.0 || cfg_.model.c_s > 0.0;
-  return cfg_.ledger ? (dashpots ? pair_share_as<true, true>(share, dt_eval)
-                                 : pair_share_as<true, false>(share, dt_eval))
-                     : (dashpots ? pair_share_as<false, true>(share, dt_eval)
-                                 : pair_share_as<false, false>(share, dt_eval));
+  return cfg_.ledger ? (dashpots ? pair_share_as<true, true>(blocks, mirrors, particles, dt_eval)
+                                 : pair_share_as<true, false>(blocks, mirrors, particles, dt_eval))
+                     : (dashpots ? pair_share_as<false, true>(blocks, mirrors, particles, dt_eval)
+                                 : pair_share_as<false, false>(blocks, mirrors, particles, dt_eval));
 }
 
 template <bool Ledger, bool Dashpots>
-bool Simulation::pair_share_as(const Share share, const double dt_eval) {
+bool Simulation::pair_share_as(const Share blocks, const Share mirrors, const Share particles,
+                               const double dt_eval) {
   const bool streamed = pairs_.size() * pairs_.columns.bytes_per_entry() > kStreamedColumnsBytes;
   if constexpr (kWidePackWidth != kPackWidth)
-    if (!streamed) return pair_share_on<kWidePackWidth, Ledger, Dashpots>(share, dt_eval, false);
-  return pair_share_on<kPackWidth, Ledger, Dashpots>(share, dt_eval, streamed);
+    if (!streamed)
+      return pair_share_on<kWidePackWidth, Ledger, Dashpots>(blocks, mirrors, particles, dt_eval,
+                                                             false);
+  return pair_share_on<kPackWidth, Ledger, Dashpots>(blocks, mirrors, particles, dt_eval, streamed);
 }
 
 // The pair pass on packs of W lanes; stream_rows: the table's rows are fetched ahead
 // (PairPass::prefetch_rows). With the ledger, each block's dissipation is summed as its
 // contacts are evaluated, in index order (pair_range), into its slot of the block sums
-// (contacts_and_forces sized them): the same bits at any thread count. Returns whether an
-// overlap exceeded the blow-up limit.
+// (contacts_and_forces sized them): the same bits at any thread count. The mirrors run
+// without it: their primaries' dissipation is the ledger's. Returns whether an overlap
+// exceeded the blow-up limit.
 template <int W, bool Ledger, bool Dashpots>
-bool Simulation::pair_share_on(const Share share, const double dt_eval, const bool stream_rows) {
+bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Share particles,
+                               const double dt_eval, const bool stream_rows) {
   PairTable& t = pairs_;
   const std::size_t n = t.size();
-  const PairPass<W, Ledger, Dashpots, kPackWidth> pass{
-      P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
-      t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
-      t.params.data(), &t.columns,       cfg_.model,           MinimumImage(box_),
-      dt_eval,         cfg_.max_overlap_fraction,               t.stale.data(),
-      stream_rows};
+  auto pass = [&]<bool WithLedger>() {
+    return PairPass<W, WithLedger, Dashpots, kPackWidth>{
+        P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
+        t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
+        t.params.data(), &t.columns,       cfg_.model,           MinimumImage(box_),
+        dt_eval,         cfg_.max_overlap_fraction,               t.stale.data(),
+        stream_rows,     static_cast<std::uint32_t>(particles.begin),
+        static_cast<std::uint32_t>(particles.end)};
+  };
   contact::Dissipation* const sums = pair_dissipation_blocks_.data();
   bool over = false;
-  for (std::size_t b = share.begin; b < share.end; ++b) {
+  const auto candidates = pass.template operator()<Ledger>();
+  for (std::size_t b = blocks.begin; b < blocks.end; ++b) {
     const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
     contact::Dissipation sum{};
-    over = pair_range(pass, begin, end, sum) || over;
+    over = pair_range(candidates, begin, end, sum) || over;
     if constexpr (Ledger) sums[b] = sum;
+  }
+  if (mirrors.begin < mirrors.end) {
+    contact::Dissipation none{};  // (not computed)
+    over = pair_range(pass.template operator()<false>(), mirrors.begin, mirrors.end, none) || over;
   }
   return over;
 }
 
-// The wall pass over one thread's share of the wall table's blocks (kPackWidth candidates
-// each). Returns whether an overlap exceeded the blow-up limit.
-bool Simulation::wall_share(const Share share, const double dt_eval) {
-  return cfg_.ledger ? wall_share_as<true>(share, dt_eval) : wall_share_as<false>(share, dt_eval);
+// The wall pass over the wall contacts of particles [particles.begin, particles.end): a range
+// of the wall table, which is stored by particle index. Returns whether an overlap exceeded
+// the blow-up limit.
+bool Simulation::wall_share(const Share particles, const double dt_eval) {
+  return cfg_.ledger ? wall_share_as<true>(particles, dt_eval)
+                     : wall_share_as<false>(particles, dt_eval);
 }
 
 template <bool Ledger>
-bool Simulation::wall_share_as(const Share share, const double dt_eval) {
+bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
   WallContactTable& t = wall_contacts_;
-  const std::size_t n = t.size();
   WallPass<kPackWidth, Ledger> pass{
       P_.x.data(),        P_.v.data(),      P_.w.data(),      P_.radius.data(),
       t.p.data(),         t.wall.data(),    t.active.data(),  t.flags.data(),
@@ -91,8 +107,9 @@ bool Simulation::wall_share_as(const Share share, const double dt_eval) {
     pass.point[q][a] = walls_[q].position;
     pass.velocity[q][a] = wall_step_du_[q] / cfg_.dt;  // the velocity it moved at this step
   }
-  constexpr std::size_t W = kPackWidth;
-  return wall_range(pass, share.begin * W, std::min(n, share.end * W));
+  const auto [begin, end] = t.entries_of(static_cast<std::uint32_t>(particles.begin),
+                                         static_cast<std::uint32_t>(particles.end));
+  return wall_range(pass, begin, end);
 }
 
 void Simulation::sum_wall_forces() {
@@ -101,8 +118,8 @@ void Simulation::sum_wall_forces() {
     wall.contact_stiffness = 0.0;
     wall.contacts = 0;
   }
-  // In table order, i.e. by (particle id, wall): independent of threads and particle order.
-  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+  // By (particle id, wall): independent of threads and particle order.
+  for (const std::uint32_t k : wall_contacts_.by_id) {
     if (!wall_contacts_.active[k]) continue;
     walls::Wall& wall = walls_[wall_contacts_.wall[k]];
     wall.force += wall_contacts_.out[k].force_i;

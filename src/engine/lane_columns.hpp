@@ -5,6 +5,7 @@
 // vector moves — no transposes — and one entry reads and writes lane by lane. The pair table
 // keeps the law's per-step state this way (contact_table.hpp, pair_pass.hpp).
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +28,15 @@ class LaneColumns {
   void assign(std::size_t n) {
     n_ = n;
     blocks_.assign((n + W - 1) / W, Block{});
+  }
+  // n entries: the first min(n, size()) keep their values (a block's place does not move),
+  // the others are zero.
+  void resize(std::size_t n) {
+    if (n < n_)  // the cut block's entries past n zeroed, as assign would leave them
+      for (std::size_t k = n; k < std::min(n_, (n + W - 1) / W * W); ++k)
+        for (int f = 0; f < Values::count; ++f) value(k, f) = 0.0;
+    n_ = n;
+    blocks_.resize((n + W - 1) / W, Block{});
   }
   std::size_t size() const { return n_; }
 

@@ -25,7 +25,8 @@ contact::ElasticEnergy Simulation::elastic_energy_now() const {
     if (!pairs_.active[k]) return ElasticEnergy{};
     return contact::elastic_energy(pairs_.params[k], pairs_.state_of(k), pair_overlap(k));
   });
-  total += block_sum<ElasticEnergy>(wall_contacts_.size(), [&](std::size_t k) {
+  total += block_sum<ElasticEnergy>(wall_contacts_.size(), [&](std::size_t e) {
+    const std::uint32_t k = wall_contacts_.by_id[e];  // by (particle id, wall)
     if (!wall_contacts_.active[k]) return ElasticEnergy{};
     return contact::elastic_energy(wall_contacts_.params[k], wall_contacts_.state[k],
                                    wall_overlap(k));
@@ -52,7 +53,8 @@ void Simulation::accumulate_dissipation() {
   // The pairs' blocks were summed by pair_share (forces.cpp), in block order here.
   Dissipation pairs{};
   for (const Dissipation& b : pair_dissipation_blocks_) pairs += b;
-  const Dissipation wall = block_sum<Dissipation>(wall_contacts_.size(), [&](std::size_t k) {
+  const Dissipation wall = block_sum<Dissipation>(wall_contacts_.size(), [&](std::size_t e) {
+    const std::uint32_t k = wall_contacts_.by_id[e];  // by (particle id, wall)
     return wall_contacts_.active[k] ? wall_contacts_.dissipation[k] : Dissipation{};
   });
   Dissipation s = pairs;

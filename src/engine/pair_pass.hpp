@@ -9,7 +9,6 @@
 // path (tests/engine/test_pair_pass.cpp).
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstring>
 
@@ -99,8 +98,13 @@ struct PairPass {
   MinimumImage image;
   double dt;                    // [s]
   double max_overlap_fraction;  // of the smaller radius: the blow-up limit
-  std::uint8_t* stale = nullptr;  // per particle: its touching pairs changed (PairTable::stale)
+  // Per particle: its touching pairs changed (PairTable::stale), marked for the particles
+  // [own_begin, own_end) only, those of the thread's domain: every pair of such a particle
+  // has an entry evaluated by that thread (PairTable::arrange), so no thread writes another's
+  // marks.
+  std::uint8_t* stale = nullptr;
   bool stream_rows = false;       // prefetch the table's rows ahead (prefetch_rows)
+  std::uint32_t own_begin = 0, own_end = UINT32_MAX;
 
   // --- gap test ---
   Gap<double> gap(std::size_t k) const {
@@ -122,10 +126,9 @@ struct PairPass {
   // --- contact bookkeeping: a pair that opened or closed since the last step (rare) ---
   void track(std::size_t k, bool touching) const {
     if (touching == static_cast<bool>(active[k])) return;
-    if (stale) {  // two threads may mark one particle: the same byte, atomically
-      std::atomic_ref<std::uint8_t>(stale[ti[k]]).store(1, std::memory_order_relaxed);
-      std::atomic_ref<std::uint8_t>(stale[tj[k]]).store(1, std::memory_order_relaxed);
-    }
+    if (stale)
+      for (const std::uint32_t p : {ti[k], tj[k]})
+        if (p >= own_begin && p < own_end) stale[p] = 1;
     if (!touching) {
       active[k] = 0;
       flags[k] = 0;

@@ -206,11 +206,14 @@ void Simulation::update_box_from_walls() {
 // --- model -----------------------------------------------------------------------------------
 
 // New parameters for every active contact of `table` (params_of(k)); the springs of directions
-// that no longer exist are emptied. Returns the change of stored elastic energy [J].
+// that no longer exist are emptied, in the order `order` (empty: table order). Returns the
+// change of stored elastic energy [J].
 template <class Table, class ParamsOf, class OverlapOf>
-double reassign_params(Table& table, ParamsOf params_of, OverlapOf overlap_of) {
+double reassign_params(Table& table, ParamsOf params_of, OverlapOf overlap_of,
+                       std::span<const std::uint32_t> order = {}) {
   double before = 0.0, after = 0.0;
-  for (std::size_t k = 0; k < table.size(); ++k) {
+  for (std::size_t e = 0; e < table.size(); ++e) {
+    const std::size_t k = order.empty() ? e : order[e];
     if (!table.active[k]) continue;
     const double u_n = overlap_of(k);
     contact::ContactState s = table.state_of(k);
@@ -245,7 +248,7 @@ void Simulation::set_wall_model(const contact::WallModel& wm) {
       [&](std::size_t k) {
         return contact::sphere_wall_params(cfg_.model, wm, P_.radius[wall_contacts_.p[k]]);
       },
-      [&](std::size_t k) { return wall_overlap(k); });
+      [&](std::size_t k) { return wall_overlap(k); }, wall_contacts_.by_id);
 }
 
 // --- contact geometry (the one place each formula is written) -------------------------------
@@ -276,7 +279,7 @@ void Simulation::set_ledger(bool on) {
 // --- contacts --------------------------------------------------------------------------------
 
 std::size_t Simulation::contact_count() const {
-  return static_cast<std::size_t>(std::count(pairs_.active.begin(), pairs_.active.end(), 1));
+  return static_cast<std::size_t>(std::count(pairs_.active.begin(), pairs_.active.begin() + static_cast<std::ptrdiff_t>(pairs_.size()), 1));
 }
 
 std::size_t Simulation::wall_contact_count() const {
@@ -322,7 +325,7 @@ void Simulation::for_each_contact(const std::function<void(const ContactView&)>&
     fill_limits(c, pairs_.flags[k]);
     visit(c);
   }
-  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+  for (const std::uint32_t k : wall_contacts_.by_id) {  // by (particle id, wall)
     if (!wall_contacts_.active[k]) continue;
     const std::uint32_t i = wall_contacts_.p[k];
     ContactView c;

@@ -166,8 +166,12 @@ class Simulation {
     bool damped;  // the local damping's terms are computed (else they are all +0)
     bool kick;    // the second half kick
   };
-  void force_block(std::size_t b, ForceMode mode);
-  template <bool Damped, bool Ledger> void force_block_as(std::size_t b, bool kick);
+  // The parts of a block's force phase: the contact sums (they read only the outputs of the
+  // entries its thread evaluates), the rest (local damping, the ledger's terms and the kick,
+  // which writes the velocities another thread's pairs may read), or both.
+  enum class ForcePart { sums, rest, all };
+  void force_block(std::size_t b, ForceMode mode, ForcePart part = ForcePart::all);
+  template <bool Damped, bool Ledger> void force_block_as(std::size_t b, bool kick, ForcePart part);
   void book_keeping();  // step.cpp: boundary work, wall response stiffness, ledger dissipation
   void relax_fire();  // fire.cpp
 
@@ -185,14 +189,25 @@ class Simulation {
   };
   void rebuild_tables(const BuildFrame& at, const PairHistory& pair_history,
                       const std::vector<ContactRecord>& wall_history);
-  // The pair pass and the wall pass over one thread's share of their tables' blocks
-  // (forces.cpp); each returns whether an overlap exceeded the blow-up limit.
-  bool pair_share(Share share, double dt_eval);
-  template <bool Ledger, bool Dashpots> bool pair_share_as(Share share, double dt_eval);
+  // The table's domains for a team of `team` threads (PairTable::arrange): arranged again when
+  // the team changes, after a rebuild, and every kDomainPeriod steps when the threads' busy
+  // times have moved the boundaries by a block (step.cpp).
+  void arrange_domains(int team);
+  // Thread me's particles of a team of `threads`: its domain's, or (no domains for this
+  // team) an equal share, in whole packs but the last [particle indices].
+  Share particle_share(int threads, int me) const;
+  // The pair pass over one thread's share of the pair table: the candidates' blocks
+  // (kReductionBlock) `blocks`, then the mirror entries `mirrors`, for the thread whose domain
+  // is the particles `particles` (those whose `stale` marks it writes); the wall pass over the
+  // wall contacts of the particles `particles` (all: in table order). Each returns whether an
+  // overlap exceeded the blow-up limit (forces.cpp).
+  bool pair_share(Share blocks, Share mirrors, Share particles, double dt_eval);
+  template <bool Ledger, bool Dashpots>
+  bool pair_share_as(Share blocks, Share mirrors, Share particles, double dt_eval);
   template <int W, bool Ledger, bool Dashpots>
-  bool pair_share_on(Share share, double dt_eval, bool stream_rows);
-  bool wall_share(Share share, double dt_eval);
-  template <bool Ledger> bool wall_share_as(Share share, double dt_eval);
+  bool pair_share_on(Share blocks, Share mirrors, Share particles, double dt_eval, bool stream_rows);
+  bool wall_share(Share particles, double dt_eval);
+  template <bool Ledger> bool wall_share_as(Share particles, double dt_eval);
   void sum_wall_forces();
   void check_blow_up_particles() const;   // checks.cpp
   // Non-finite state, or moving more than max_step_fraction of its radius in one step
@@ -253,9 +268,16 @@ class Simulation {
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of force_block
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of pair_share
-  // The threads' shares of the blocks of the pair pass, the wall pass and the force phase
-  // (not part of the state: any split gives the same bits).
-  ThreadSplit pair_split_, gather_split_, wall_split_;
+  // The threads' domains (not part of the state: any split gives the same bits): their
+  // boundaries in particle blocks, moved towards equal busy times every kDomainPeriod steps
+  // from the busy times summed over those steps.
+  static constexpr int kDomainPeriod = 100;
+  ThreadSplit domain_split_{0.5};
+  struct alignas(64) Busy {  // one cache line per thread: no false sharing
+    double seconds = 0.0;
+  };
+  std::vector<Busy> domain_busy_;  // per thread, since the last update
+  int domain_steps_ = 0;           // steps summed in domain_busy_
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)

@@ -121,20 +121,19 @@ void Simulation::integrate_first_half(const AffineMap map) {
     }
     return bad;
   };
+  // Each thread its domain's particles (particle_share), the packs and then the rest.
   constexpr std::size_t W = kPackWidth;
-  const std::size_t packs = n / W;  // (W = 1: the particles one by one)
   int any = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]
-#pragma omp parallel for schedule(static) reduction(| : any) reduction(max : moved2) \
-    if (n >= parallel_min_items())
-  for (std::size_t q = 0; q < packs; ++q) {
+#pragma omp parallel reduction(| : any) reduction(max : moved2) if (n >= parallel_min_items())
+  {
+    const Share mine = particle_share(omp_get_num_threads(), omp_get_thread_num());
+    std::size_t i = mine.begin;
     if constexpr (W > 1)
-      any |= advance.template operator()<Pack<W>>(q * W, moved2) ? 1 : 0;
-    else
-      any |= advance.template operator()<double>(q, moved2) ? 1 : 0;
+      for (; i + W <= mine.end; i += W)
+        any |= advance.template operator()<Pack<W>>(i, moved2) ? 1 : 0;
+    for (; i < mine.end; ++i) any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
   }
-  for (std::size_t i = packs * W; i < n; ++i)
-    any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
   if (any) check_blow_up_particles();  // finds the worst particle and throws
   moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
 }
@@ -196,17 +195,19 @@ inline constexpr std::size_t kPrefetchAhead = 8;  // particles
 // that moved the particles) and W_g = m g·Δx, summed into the block's slot (the same bits at
 // any thread count). Without local damping (α = 0) the damping terms are exact zeros: once
 // the arrays hold only zeros they are neither computed, stored nor added (F + (±0) = F: the
-// same bits, F never being −0).
-void Simulation::force_block(const std::size_t b, const ForceMode mode) {
+// same bits, F never being −0). `part`: the sums only, the rest only (once the sums are
+// taken), or both.
+void Simulation::force_block(const std::size_t b, const ForceMode mode, const ForcePart part) {
   if (cfg_.ledger)
-    mode.damped ? force_block_as<true, true>(b, mode.kick) : force_block_as<false, true>(b, mode.kick);
+    mode.damped ? force_block_as<true, true>(b, mode.kick, part)
+                : force_block_as<false, true>(b, mode.kick, part);
   else
-    mode.damped ? force_block_as<true, false>(b, mode.kick)
-                : force_block_as<false, false>(b, mode.kick);
+    mode.damped ? force_block_as<true, false>(b, mode.kick, part)
+                : force_block_as<false, false>(b, mode.kick, part);
 }
 
 template <bool Damped, bool Ledger>
-void Simulation::force_block_as(const std::size_t b, const bool kick) {
+void Simulation::force_block_as(const std::size_t b, const bool kick, const ForcePart part) {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
   const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt, dt = cfg_.dt;
@@ -255,13 +256,15 @@ void Simulation::force_block_as(const std::size_t b, const bool kick) {
   };
   DampingWork sum;
   const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
-  for (std::size_t p = begin; p < end; ++p) {
-    if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
-    Vec3 f, m;
-    sum_contact_forces(p, f, m);
-    force_out[p] = f + g * mass[p];
-    torque_out[p] = m;
-  }
+  if (part != ForcePart::rest)
+    for (std::size_t p = begin; p < end; ++p) {
+      if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
+      Vec3 f, m;
+      sum_contact_forces(p, f, m);
+      force_out[p] = f + g * mass[p];
+      torque_out[p] = m;
+    }
+  if (part == ForcePart::sums) return;
   // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
   constexpr std::size_t W = kPackWidth;
   static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
@@ -270,6 +273,47 @@ void Simulation::force_block_as(const std::size_t b, const bool kick) {
     for (; p + W <= end; p += W) finish.template operator()<Pack<W>>(p, sum);
   for (; p < end; ++p) finish.template operator()<double>(p, sum);
   if constexpr (Ledger) damping_work_[b] = sum;
+}
+
+// Thread me's particles: its domain (PairTable::arrange), or an equal share of the packs.
+Share Simulation::particle_share(const int threads, const int me) const {
+  const std::size_t n = P_.size();
+  if (threads <= 1) return {0, n};
+  const Domains& d = pairs_.domains();
+  if (d.threads == threads)
+    return {std::min(n, d.particle_block[me] * kParticleBlock),
+            std::min(n, d.particle_block[me + 1] * kParticleBlock)};
+  const std::size_t packs = n / kPackWidth;
+  const auto at = [&](int t) {
+    return t == threads ? n : packs * static_cast<std::size_t>(t) / threads * kPackWidth;
+  };
+  return {at(me), at(me + 1)};
+}
+
+// The domains for a team of `team` threads: equal shares of the particle blocks at first,
+// then the boundaries of domain_split_, which every kDomainPeriod steps moves them towards
+// equal busy times (thread_split.hpp). An arrangement costs a pass over the table and a copy
+// of the mirrored entries, so it is made only when the team changed, after a neighbour
+// rebuild (a new table has none) or when a boundary moved by a whole block.
+void Simulation::arrange_domains(const int team) {
+  const std::size_t blocks = (P_.size() + kParticleBlock - 1) / kParticleBlock;
+  const Domains& d = pairs_.domains();
+  bool due = team != d.threads;
+  if (team > 1 && static_cast<int>(domain_busy_.size()) == team && domain_steps_ >= kDomainPeriod) {
+    domain_split_.prepare(team);
+    for (int t = 0; t < team; ++t) domain_split_.record(team, t, domain_busy_[t].seconds);
+    domain_split_.update();
+    due = true;
+  }
+  if (team != static_cast<int>(domain_busy_.size()) || due) {
+    domain_busy_.assign(team > 1 ? team : 0, Busy{});
+    domain_steps_ = 0;
+  }
+  if (!due) return;
+  std::vector<std::size_t> cut(team + 1, blocks);
+  for (int t = 0; t < team; ++t) cut[t] = domain_split_.share(blocks, team, t).begin;
+  if (team > 1 && d.threads == team && cut == d.particle_block) return;  // no block moved
+  pairs_.arrange(team, cut);
 }
 
 namespace {
@@ -287,83 +331,65 @@ double since(const double t0) { return omp_get_wtime() - t0; }
 }  // namespace
 
 // Every wall contact and candidate pair through the contact law, then the force phase of
-// every particle (force_block), in one parallel region. Each thread takes its share of the
-// wall table, then of the pair table, then of the particles (three ThreadSplits, each
-// balanced by its own busy time, thread_split.hpp). A block of particles is summed once the
-// pairs of its particles are evaluated — its sums read their outputs and its kick changes
-// the velocities they read — and once every wall contact is (the wall pass reads any
-// particle): first the blocks whose pairs all lie in this thread's own share of the pair
-// table, then, when every thread has evaluated its share, the others. So the threads do not
-// wait for each other between the contact law and the sums, but only where their work
-// meets. Any split gives the same bits.
+// every particle (force_block), in one parallel region. With more than one thread each thread
+// takes its domain (PairTable::arrange): the wall contacts of its particles, its blocks of the
+// pair table and its mirrors, then its particles' sums and kicks. A thread's sums read only
+// outputs it wrote itself; but a block of particles whose positions or velocities another
+// thread's pair pass reads (Domains::waits) is kicked only once every thread has evaluated its
+// pairs. So each thread first takes the blocks that do not wait, then, when every thread has
+// evaluated its pairs, the others: the threads wait for each other only where their domains
+// meet. Any arrangement gives the same bits.
 double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
-  const std::size_t np = P_.size(), npairs = pairs_.size(), nwall = wall_contacts_.size();
+  const std::size_t np = P_.size(), npairs = pairs_.size();
   const std::size_t pair_blocks = (npairs + kReductionBlock - 1) / kReductionBlock;
-  const std::size_t wall_blocks = (nwall + kPackWidth - 1) / kPackWidth;
   const std::size_t particle_blocks = (np + kParticleBlock - 1) / kParticleBlock;
   if (cfg_.ledger) pair_dissipation_blocks_.assign(pair_blocks, contact::Dissipation{});
   damping_work_.assign(cfg_.ledger ? particle_blocks : 0, DampingWork{});
   // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the
   // ledger's trapezoid takes the old terms' half); from then on the terms are skipped.
   const ForceMode mode{cfg_.local_damping != 0.0 || !damping_zero_, kick};
-  // Which passes are worth sharing (core/parallel.hpp). A wall contact is a whole evaluation
-  // of the law, so a few hundred of them are (a lab sample of 10,000 spheres has about 3000
-  // wall candidates); the touching ones are unevenly spread over the table.
-  constexpr std::size_t kWallsShareFrom = 512;
-  const bool share_walls = nwall >= std::min(kWallsShareFrom, parallel_min_items());
-  const bool share_pairs = npairs >= parallel_min_items();
-  const bool share_forces = np >= parallel_min_items();
-  const bool parallel = share_walls || share_pairs || share_forces;
-  const int team = parallel ? omp_get_max_threads() : 1;
-  if (share_walls) wall_split_.prepare(team);
-  if (share_pairs) pair_split_.prepare(team);
-  if (share_forces) gather_split_.prepare(team);
-  const std::vector<std::uint32_t>& first = pairs_.first_pair_block;
-  const std::vector<std::uint32_t>& last = pairs_.last_pair_block;
-  const bool indexed = first.size() == particle_blocks;
-  std::atomic<int> walls_done{0}, pairs_done{0};
+  // Worth sharing among threads (core/parallel.hpp)?
+  const bool parallel = npairs >= parallel_min_items() || np >= parallel_min_items();
+  const int team = parallel ? std::max(1, omp_get_max_threads()) : 1;
+  arrange_domains(team);
+  const Domains& d = pairs_.domains();
+  std::atomic<int> pairs_done{0};
   double law_s = 0.0;  // the first thread's time in the contact law
   int bad = 0;  // an overlap exceeded the blow-up limit
-#pragma omp parallel reduction(| : bad) if (parallel)
+#pragma omp parallel num_threads(team) reduction(| : bad) if (team > 1)
   {
     const int threads = omp_get_num_threads(), me = omp_get_thread_num();
-    // A pass not shared is the first thread's.
-    auto share = [&](const ThreadSplit& split, std::size_t blocks, bool shared) -> Share {
-      if (shared) return split.share(blocks, threads, me);
-      return me == 0 ? Share{0, blocks} : Share{blocks, blocks};
-    };
+    // The domains' shares; a team other than the one arranged for (an OpenMP runtime that
+    // gave fewer threads) leaves all of it to the first thread.
+    const bool arranged = threads > 1 && threads == d.threads;
+    const bool all = !arranged && me == 0;
+    const Share none{0, 0};
+    const Share particles = arranged ? particle_share(threads, me) : all ? Share{0, np} : none;
+    const Share blocks = arranged ? Share{d.pair_block[me], d.pair_block[me + 1]}
+                         : all    ? Share{0, pair_blocks}
+                                  : none;
+    const Share mirrors = arranged ? Share{d.mirror[me], d.mirror_end[me]} : none;
+    const Share particle_blocks_mine = arranged ? Share{d.particle_block[me], d.particle_block[me + 1]}
+                                       : all      ? Share{0, particle_blocks}
+                                                  : none;
     const double t0 = omp_get_wtime();
-    const Share walls = share(wall_split_, wall_blocks, share_walls);
-    bad |= wall_share(walls, dt_eval) ? 1 : 0;
-    if (share_walls) wall_split_.record(threads, me, since(t0));
-    walls_done.fetch_add(1, std::memory_order_release);
-    const double t1 = omp_get_wtime();
-    const Share pairs = share(pair_split_, pair_blocks, share_pairs);
-    bad |= pair_share(pairs, dt_eval) ? 1 : 0;
-    if (share_pairs) pair_split_.record(threads, me, since(t1));
+    bad |= wall_share(particles, dt_eval) ? 1 : 0;
+    bad |= pair_share(blocks, mirrors, particles, dt_eval) ? 1 : 0;
     pairs_done.fetch_add(1, std::memory_order_release);
     if (me == 0) law_s = since(t0);
-    // The force phase: first the blocks whose pairs this thread has evaluated itself.
-    const Share mine = share(gather_split_, particle_blocks, share_forces);
-    auto own = [&](std::size_t b) {
-      return indexed && (first[b] > last[b] || (first[b] >= pairs.begin && last[b] < pairs.end));
-    };
-    wait_until(walls_done, threads);
-    double busy = 0.0;
-    double t2 = omp_get_wtime();
-    for (std::size_t b = mine.begin; b < mine.end; ++b)
-      if (own(b)) force_block(b, mode);
-    busy += since(t2);
+    // The force phase: the sums of every block (they read only this thread's outputs) and
+    // the kicks of the blocks that no other thread reads; then the other kicks.
+    auto waits = [&](std::size_t b) { return arranged && d.waits[b] != 0; };
+    for (std::size_t b = particle_blocks_mine.begin; b < particle_blocks_mine.end; ++b)
+      force_block(b, mode, waits(b) ? ForcePart::sums : ForcePart::all);
+    const double t1 = omp_get_wtime();
     wait_until(pairs_done, threads);
-    t2 = omp_get_wtime();
-    for (std::size_t b = mine.begin; b < mine.end; ++b)
-      if (!own(b)) force_block(b, mode);
-    busy += since(t2);
-    if (share_forces) gather_split_.record(threads, me, busy);
+    const double waited = since(t1);
+    for (std::size_t b = particle_blocks_mine.begin; b < particle_blocks_mine.end; ++b)
+      if (waits(b)) force_block(b, mode, ForcePart::rest);
+    if (arranged) domain_busy_[me].seconds += since(t0) - waited;
   }
-  if (share_walls) wall_split_.update();
-  if (share_pairs) pair_split_.update();
-  if (share_forces) gather_split_.update();
+  if (d.threads > 1) ++domain_steps_;
   if (bad) report_overlap_blow_up();
   damping_zero_ = cfg_.local_damping == 0.0;
   sum_wall_forces();

@@ -1,12 +1,11 @@
 #pragma once
 // How a parallel pass shares its blocks among the threads: one contiguous range each, whose
-// boundaries move from pass to pass towards equal busy times. The work of a block is not the
-// same on every thread: with the pair table's half list, the pairs that join the two threads'
-// particles are evaluated by one thread and summed by the other, each reading what the other
-// core wrote last (docs/engine.md, "Threads"). Any split gives the same bits (each block's
-// results and sums do not depend on which thread runs it), so this changes only the speed.
-// The passes of a step use it inside their parallel region (step.cpp, contacts_and_forces):
-// prepare before the region, share and record in it, update after it.
+// boundaries move towards equal busy times. The work of a block is not the same on every
+// thread: a thread's blocks near another's domain cost it mirrors and reads of what the other
+// core wrote (docs/engine.md, "Threads"), and a lab sample's walls and shear bands put more
+// contacts on one side. Any split gives the same bits, so this changes only the speed. The
+// engine's domains use it (step.cpp, arrange_domains): prepare, record each thread's busy
+// time summed over many steps, update, then share.
 
 #include <algorithm>
 #include <cstddef>
@@ -21,6 +20,9 @@ struct Share {
 
 class ThreadSplit {
  public:
+  // gain: the part of a boundary's imbalance corrected per update (kGain, for an update
+  // after every pass; more for updates from busy times summed over many passes).
+  explicit ThreadSplit(double gain = kGain) : gain_(gain) {}
   // Thread `me` of `threads`: its blocks of `blocks`. The boundaries are fractions of the
   // blocks; equal shares until the first update for this team size.
   Share share(std::size_t blocks, int threads, int me) const {
@@ -64,9 +66,9 @@ class ThreadSplit {
       const double hi = t + 2 == threads ? 1.0 : cut_[t + 1];
       const double a = busy_[t].seconds, b = busy_[t + 1].seconds;
       if (a + b <= 0.0) continue;
-      // The busier side gives away a share of its range: kGain of the relative difference.
+      // The busier side gives away a share of its range: gain of the relative difference.
       const double width = hi - lo;
-      const double shift = kGain * (b - a) / (a + b) * 0.5 * width;
+      const double shift = gain_ * (b - a) / (a + b) * 0.5 * width;
       cut_[t] = std::clamp(cut_[t] + shift, lo, hi);
     }
   }
@@ -79,6 +81,7 @@ class ThreadSplit {
   static constexpr double kGain = 0.1;
 
  private:
+  double gain_;
   struct alignas(64) Busy {  // one cache line per thread: no false sharing
     double seconds = -1.0;
   };

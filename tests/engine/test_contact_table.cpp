@@ -213,35 +213,154 @@ TEST_P(PairTableRebuild, KeepsEveryContactWhenNothingMoved) {
   EXPECT_EQ(again.find(0, 100, ids), again.size());        // no such candidate
 }
 
-TEST_P(PairTableRebuild, BoundsEachBlockOfParticlesByTheBlocksOfItsPairs) {
-  // Enough particles and pairs for several blocks of each (kParticleBlock, kReductionBlock):
-  // each particle's pairs, on both sides, lie in its block's [first, last] pair blocks, and
-  // the bounds are reached; a block without pairs has first > last.
-  constexpr std::uint32_t n = 1600;
+// The domains of a team (PairTable::arrange), checked against their definition pair by pair:
+// every (pair, endpoint) is read from an entry that the endpoint's own thread evaluates — the
+// pair, or a mirror holding the pair's values — no thread has a mirror it does not need, and
+// a block of particles waits exactly when another thread's pair pass reads one of them.
+void expect_arranged(const PairTable& t, const PairTable& plain, int threads,
+                     const std::vector<std::size_t>& cut) {
+  const Domains& d = t.domains();
+  ASSERT_EQ(d.threads, threads);
+  ASSERT_EQ(t.size(), plain.size());
+  const std::size_t n = t.size(), pair_blocks = (n + kReductionBlock - 1) / kReductionBlock;
+  ASSERT_EQ(d.pair_block.size(), static_cast<std::size_t>(threads) + 1);
+  EXPECT_EQ(d.pair_block.front(), 0u);
+  EXPECT_EQ(d.pair_block.back(), pair_blocks);
+  auto domain = [&](std::uint32_t p) {
+    const std::size_t b = p / kParticleBlock;
+    for (int u = 0; u < threads; ++u)
+      if (b >= cut[u] && b < cut[u + 1]) return u;
+    ADD_FAILURE() << "particle " << p << " in no domain";
+    return 0;
+  };
+  auto owner = [&](std::size_t k) {
+    for (int u = 0; u < threads; ++u)
+      if (k / kReductionBlock >= d.pair_block[u] && k / kReductionBlock < d.pair_block[u + 1]) return u;
+    ADD_FAILURE() << "pair " << k << " of no thread";
+    return 0;
+  };
+  auto thread_of_entry = [&](std::size_t m) {
+    if (m < n) return owner(m);
+    for (int u = 0; u < threads; ++u)
+      if (m >= d.mirror[u] && m < d.mirror_end[u]) return u;
+    ADD_FAILURE() << "entry " << m << " evaluated by no thread";
+    return 0;
+  };
+  for (int u = 0; u < threads; ++u) {
+    EXPECT_LE(d.pair_block[u], d.pair_block[u + 1]);
+    if (d.mirror[u] < d.mirror_end[u]) {
+      EXPECT_EQ(d.mirror[u] % 64, 0u);  // whole packs
+    }
+    EXPECT_GE(d.mirror[u], u == 0 ? n : d.mirror_end[u - 1]);
+  }
+  std::vector<std::uint8_t> waits((t.inc_start.size() - 1 + kParticleBlock - 1) / kParticleBlock, 0);
+  std::vector<std::size_t> readers(t.i.size(), 0);
+  std::size_t mirrored = 0;
+  for (std::size_t p = 0; p + 1 < t.inc_start.size(); ++p) {
+    const auto pp = static_cast<std::uint32_t>(p);
+    for (std::uint32_t e = t.inc_start[p]; e < t.inc_start[p + 1]; ++e) {
+      const std::uint32_t k = t.inc[e], m = t.read[e];
+      ASSERT_EQ(t.inc[e], plain.inc[e]);
+      EXPECT_EQ(thread_of_entry(m), domain(pp)) << "particle " << p << ", pair " << k;
+      EXPECT_EQ(m == k, owner(k) == domain(pp));
+      ++readers[m];
+      if (m != k) {  // a mirror: the pair's entry, value for value
+        ++mirrored;
+        EXPECT_EQ(t.i[m], t.i[k]);
+        EXPECT_EQ(t.j[m], t.j[k]);
+        EXPECT_EQ(t.active[m], t.active[k]);
+        EXPECT_EQ(t.flags[m], t.flags[k]);
+        EXPECT_TRUE(same_bits(t.params[m], t.params[k]));
+        EXPECT_TRUE(same_bits(t.state_of(m), t.state_of(k)));
+        EXPECT_TRUE(same_bits(t.out_of(m), t.out_of(k)));
+      }
+      // Read by another thread: by the pair's owner, or by the mirror of its partner's domain.
+      const std::uint32_t partner = t.i[k] == pp ? t.j[k] : t.i[k];
+      if (owner(k) != domain(pp) || domain(partner) != domain(pp)) waits[p / kParticleBlock] = 1;
+    }
+  }
+  EXPECT_EQ(d.waits, waits);
+  EXPECT_GT(mirrored, 0u);
+  for (int u = 0; u < threads; ++u)
+    for (std::size_t m = d.mirror[u]; m < d.mirror_end[u]; ++m)
+      EXPECT_GE(readers[m], 1u) << "mirror " << m << " that no particle reads";
+  // The candidates and their records are those of the table without domains.
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_EQ(t.i[k], plain.i[k]);
+    EXPECT_EQ(t.active[k], plain.active[k]);
+    EXPECT_TRUE(same_bits(t.state_of(k), plain.state_of(k)));
+  }
+}
+
+TEST_P(PairTableRebuild, ArrangesDomainsWhoseThreadsReadOnlyWhatTheyEvaluate) {
+  // Enough particles and pairs for several blocks of each (kParticleBlock, kReductionBlock),
+  // partners up to 8 indices apart, so that pairs join neighbouring domains.
+  constexpr std::uint32_t n = 1800;
   std::vector<ParticleId> ids(n);
   for (std::uint32_t k = 0; k < n; ++k) ids[k] = (k * 389) % n;  // memory order ≠ id order
-  std::vector<Pair> pairs;
-  for (const Pair& q : candidates(n))
-    if (q.a < 1000 || q.a >= 1300) pairs.push_back(q);  // particles 1008 .. 1299 have none
-  PairTable t;
-  t.rebuild(pairs, ids, PairHistory{{}, nullptr, {}});
-  const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;
-  ASSERT_EQ(t.first_pair_block.size(), blocks);
-  ASSERT_EQ(t.last_pair_block.size(), blocks);
-  ASSERT_GE(t.size(), 3 * kReductionBlock);
-  std::vector<std::uint32_t> lo(blocks, UINT32_MAX), hi(blocks, 0);
-  for (std::size_t k = 0; k < t.size(); ++k)
-    for (const std::uint32_t p : {t.i[k], t.j[k]}) {
-      const std::size_t b = p / kParticleBlock;
-      const auto pb = static_cast<std::uint32_t>(k / kReductionBlock);
-      lo[b] = std::min(lo[b], pb);
-      hi[b] = std::max(hi[b], pb);
+  const std::vector<Pair> pairs = candidates(n);
+  const PairTable plain = table_with_contacts(pairs, ids);
+  const std::size_t blocks = (n + kParticleBlock - 1) / kParticleBlock;  // 8
+  ASSERT_GE(plain.size(), 3 * kReductionBlock);
+  PairTable t = plain;
+  for (const std::vector<std::size_t>& cut :
+       {std::vector<std::size_t>{0, 4, blocks}, {0, 1, blocks}, {0, 3, 5, blocks}, {0, 2, 3, 6, blocks}}) {
+    const int threads = static_cast<int>(cut.size()) - 1;
+    t.arrange(threads, cut);
+    SCOPED_TRACE(threads);
+    expect_arranged(t, plain, threads, cut);
+    EXPECT_EQ(t.records(ids).size(), plain.records(ids).size());  // mirrors are not contacts
+    // The touching lists, filtered again from `read`, hold for each particle the entries its
+    // thread evaluates.
+    for (std::size_t p = 0; p < n; ++p) {
+      EXPECT_EQ(t.stale[p], 1);
+      t.refresh_touching(p);
+      for (std::uint32_t e = t.inc_start[p]; e < t.act_end[p]; ++e) EXPECT_TRUE(t.active[t.act[e]]);
     }
-  EXPECT_EQ(t.first_pair_block, lo);
-  EXPECT_EQ(t.last_pair_block, hi);
-  EXPECT_GT(t.first_pair_block[4], t.last_pair_block[4]);  // particles 1024 .. 1279: none
-  EXPECT_LE(t.first_pair_block[0], t.last_pair_block[0]);
-  EXPECT_GT(t.first_pair_block[blocks - 1], 0u);
+  }
+  t.arrange(1, std::vector<std::size_t>{0, blocks});  // no domains: no mirrors
+  EXPECT_EQ(t.domains().threads, 1);
+  EXPECT_EQ(t.i.size(), t.size());
+  EXPECT_EQ(t.read, t.inc);
+}
+
+// The wall table is stored by (particle index, wall), so that the entries of each range of
+// particles (a thread's domain) are a range of it (entries_of); by_id lists the same entries
+// in (particle id, wall) order, the order of every sum over them.
+TEST(WallContactTableRebuild, StoresByIndexAndListsTheSameEntriesById) {
+  const std::uint32_t n = 600;
+  std::vector<ParticleId> ids(n);
+  std::iota(ids.begin(), ids.end(), ParticleId{0});
+  std::mt19937 rng(7);
+  std::shuffle(ids.begin(), ids.end(), rng);  // ids in no relation to indices
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates;
+  for (std::uint32_t p = n; p-- > 0;)  // in no particular order
+    for (std::uint8_t q = 6; q-- > 0;)
+      if ((p * 7 + q * 3) % 11 < 2) candidates.emplace_back(p, q);  // 0 to 2 walls each
+  WallContactTable t;
+  t.rebuild(candidates, ids, {});
+  ASSERT_EQ(t.size(), candidates.size());
+  for (std::size_t k = 1; k < t.size(); ++k)  // by index, then wall
+    ASSERT_TRUE(t.p[k - 1] < t.p[k] || (t.p[k - 1] == t.p[k] && t.wall[k - 1] < t.wall[k]));
+  ASSERT_EQ(t.by_id.size(), t.size());
+  EXPECT_EQ(std::set<std::uint32_t>(t.by_id.begin(), t.by_id.end()).size(), t.size());
+  for (std::size_t e = 1; e < t.by_id.size(); ++e) {  // by id, then wall
+    const std::uint32_t a = t.by_id[e - 1], b = t.by_id[e];
+    ASSERT_TRUE(ids[t.p[a]] < ids[t.p[b]] || (t.p[a] == t.p[b] && t.wall[a] < t.wall[b]));
+  }
+  for (const auto& [lo, hi] : {std::pair<std::uint32_t, std::uint32_t>{0, n}, {0, 256}, {256, 512},
+                              {512, n}, {100, 100}, {599, 600}}) {
+    const auto [begin, end] = t.entries_of(lo, hi);
+    std::size_t want = 0;
+    for (std::uint32_t k = 0; k < t.size(); ++k) {
+      const bool inside = t.p[k] >= lo && t.p[k] < hi;
+      want += inside;
+      EXPECT_EQ(inside, k >= begin && k < end) << "entry " << k << ", particles " << lo << " .. " << hi;
+    }
+    EXPECT_EQ(end - begin, want);
+  }
+  for (std::uint32_t q = 0; q < n; ++q)  // each particle's entries: first[q] .. + count[q]
+    for (std::uint32_t k = t.first[q]; k < t.first[q] + t.count[q]; ++k) EXPECT_EQ(t.p[k], q);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, PairTableRebuild, ::testing::Values(1, 2));
