@@ -166,9 +166,14 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
   flags.resize(n);
   params.resize(n);
   columns.resize(n);
-  read = inc;
+  // The particles that read a mirror, before or after, have their lists filtered again.
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::uint32_t e = inc_start[p]; e < inc_start[p + 1]; ++e)
+      if (read[e] != inc[e]) {
+        stale[p] = 1;
+        read[e] = inc[e];
+      }
   domains_ = {};
-  stale.assign(np, 1);  // every particle's lists filtered again from `read`
   if (threads <= 1) return;
   Domains& d = domains_;
   d.threads = threads;
@@ -230,6 +235,7 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
       copy_entry(m, k);
       for (const std::uint32_t p : {i[k], j[k]}) {  // the endpoints in t's domain read m
         if (domain(p) != t) continue;
+        stale[p] = 1;
         for (std::uint32_t e = inc_start[p]; e < inc_start[p + 1]; ++e)
           if (inc[e] == k) read[e] = static_cast<std::uint32_t>(m);
       }

@@ -177,8 +177,8 @@ class PairTable {
   // The per-particle sums read these: a pair not touching has out_of(k) = 0 exactly, so
   // leaving it out gives the same bits, and it is a third of the candidates. When a pair opens
   // or closes, the pair pass marks both its particles `stale`; refresh_touching(p) filters p's
-  // lists again (each particle by the thread of its domain; rebuild() and arrange() mark every
-  // particle).
+  // lists again (each particle by the thread of its domain; rebuild() marks every particle,
+  // arrange() those that read a mirror before or after).
   std::vector<std::uint32_t> act, act_mid, act_end;
   std::vector<std::uint8_t> stale;
   void refresh_touching(std::size_t p);

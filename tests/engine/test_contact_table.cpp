@@ -310,12 +310,25 @@ TEST_P(PairTableRebuild, ArrangesDomainsWhoseThreadsReadOnlyWhatTheyEvaluate) {
     SCOPED_TRACE(threads);
     expect_arranged(t, plain, threads, cut);
     EXPECT_EQ(t.records(ids).size(), plain.records(ids).size());  // mirrors are not contacts
-    // The touching lists, filtered again from `read`, hold for each particle the entries its
-    // thread evaluates.
+    // The touching lists hold for each particle the touching entries its thread evaluates:
+    // filtered again where the particle reads a mirror (stale), kept where nothing changed.
     for (std::size_t p = 0; p < n; ++p) {
-      EXPECT_EQ(t.stale[p], 1);
-      t.refresh_touching(p);
-      for (std::uint32_t e = t.inc_start[p]; e < t.act_end[p]; ++e) EXPECT_TRUE(t.active[t.act[e]]);
+      bool reads_mirror = false;
+      for (std::uint32_t e = t.inc_start[p]; e < t.inc_start[p + 1]; ++e)
+        reads_mirror |= t.read[e] != t.inc[e];
+      if (reads_mirror) {
+        EXPECT_EQ(t.stale[p], 1) << "particle " << p;
+      }
+      if (t.stale[p]) t.refresh_touching(p);
+      std::vector<std::uint32_t> want;
+      for (std::uint32_t e = t.inc_start[p]; e < t.inc_mid[p]; ++e)
+        if (t.active[t.read[e]]) want.push_back(t.read[e]);
+      const std::size_t as_j = want.size();
+      for (std::uint32_t e = t.inc_mid[p]; e < t.inc_start[p + 1]; ++e)
+        if (t.active[t.read[e]]) want.push_back(t.read[e]);
+      EXPECT_EQ(std::vector<std::uint32_t>(t.act.begin() + t.inc_start[p], t.act.begin() + t.act_end[p]), want)
+          << "particle " << p;
+      EXPECT_EQ(t.act_mid[p] - t.inc_start[p], as_j);
     }
   }
   t.arrange(1, std::vector<std::size_t>{0, blocks});  // no domains: no mirrors
