@@ -336,9 +336,10 @@ double since(const double t0) { return omp_get_wtime() - t0; }
 // pair table and its mirrors, then its particles' sums and kicks. A thread's sums read only
 // outputs it wrote itself; but a block of particles whose positions or velocities another
 // thread's pair pass reads (Domains::waits) is kicked only once every thread has evaluated its
-// pairs. So each thread first takes the blocks that do not wait, then, when every thread has
-// evaluated its pairs, the others: the threads wait for each other only where their domains
-// meet. Any arrangement gives the same bits.
+// pairs. So each thread first takes the sums of all its blocks and the kicks of those that do
+// not wait, then, when every thread has evaluated its pairs, the other kicks: the threads wait
+// for each other only where their domains meet, and only for the kicks. Any arrangement gives
+// the same bits.
 double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   const std::size_t np = P_.size(), npairs = pairs_.size();
   const std::size_t pair_blocks = (npairs + kReductionBlock - 1) / kReductionBlock;
