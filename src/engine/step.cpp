@@ -292,22 +292,26 @@ Share Simulation::particle_share(const int threads, const int me) const {
 
 // The domains for a team of `team` threads: equal shares of the particle blocks at first,
 // then the boundaries of domain_split_, which every kDomainPeriod steps moves them towards
-// equal busy times (thread_split.hpp). An arrangement costs a pass over the table and a copy
-// of the mirrored entries, so it is made only when the team changed, after a neighbour
-// rebuild (a new table has none) or when a boundary moved by a whole block.
+// equal busy times (thread_split.hpp). The busy times are summed across neighbour rebuilds
+// (they change the table, not the domains), and start again when the team changes. An
+// arrangement costs a pass over the table and a copy of the mirrored entries, so it is made
+// only when the team changed, after a neighbour rebuild (a new table has none) or when a
+// boundary moved by a whole block.
 void Simulation::arrange_domains(const int team) {
   const std::size_t blocks = (P_.size() + kParticleBlock - 1) / kParticleBlock;
   const Domains& d = pairs_.domains();
-  bool due = team != d.threads;
-  if (team > 1 && static_cast<int>(domain_busy_.size()) == team && domain_steps_ >= kDomainPeriod) {
+  if (static_cast<int>(domain_busy_.size()) != (team > 1 ? team : 0)) {  // a new team
+    domain_busy_.assign(team > 1 ? team : 0, Busy{});
+    domain_steps_ = 0;
+  }
+  bool due = team != d.threads;  // a new team, or a new table
+  if (team > 1 && domain_steps_ >= kDomainPeriod) {
     domain_split_.prepare(team);
     for (int t = 0; t < team; ++t) domain_split_.record(team, t, domain_busy_[t].seconds);
     domain_split_.update();
-    due = true;
-  }
-  if (team != static_cast<int>(domain_busy_.size()) || due) {
-    domain_busy_.assign(team > 1 ? team : 0, Busy{});
+    domain_busy_.assign(team, Busy{});
     domain_steps_ = 0;
+    due = true;
   }
   if (!due) return;
   std::vector<std::size_t> cut(team + 1, blocks);
