@@ -279,7 +279,8 @@ void Simulation::set_ledger(bool on) {
 // --- contacts --------------------------------------------------------------------------------
 
 std::size_t Simulation::contact_count() const {
-  return static_cast<std::size_t>(std::count(pairs_.active.begin(), pairs_.active.begin() + static_cast<std::ptrdiff_t>(pairs_.size()), 1));
+  const auto candidates_end = pairs_.active.begin() + static_cast<std::ptrdiff_t>(pairs_.size());
+  return static_cast<std::size_t>(std::count(pairs_.active.begin(), candidates_end, 1));
 }
 
 std::size_t Simulation::wall_contact_count() const {

@@ -273,11 +273,8 @@ class Simulation {
   // from the busy times summed over those steps.
   static constexpr int kDomainPeriod = 100;
   ThreadSplit domain_split_{0.5};
-  struct alignas(64) Busy {  // one cache line per thread: no false sharing
-    double seconds = 0.0;
-  };
-  std::vector<Busy> domain_busy_;  // per thread, since the last update
-  int domain_steps_ = 0;           // steps summed in domain_busy_
+  int domain_team_ = 1;    // the team whose busy times domain_split_ is summing
+  int domain_steps_ = 0;   // steps summed since its last update
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)

@@ -300,16 +300,15 @@ Share Simulation::particle_share(const int threads, const int me) const {
 void Simulation::arrange_domains(const int team) {
   const std::size_t blocks = (P_.size() + kParticleBlock - 1) / kParticleBlock;
   const Domains& d = pairs_.domains();
-  if (static_cast<int>(domain_busy_.size()) != (team > 1 ? team : 0)) {  // a new team
-    domain_busy_.assign(team > 1 ? team : 0, Busy{});
+  if (team != domain_team_) {  // a new team: its busy times from now on
+    domain_split_.prepare(team);
+    domain_team_ = team;
     domain_steps_ = 0;
   }
   bool due = team != d.threads;  // a new team, or a new table
   if (team > 1 && domain_steps_ >= kDomainPeriod) {
-    domain_split_.prepare(team);
-    for (int t = 0; t < team; ++t) domain_split_.record(team, t, domain_busy_[t].seconds);
     domain_split_.update();
-    domain_busy_.assign(team, Busy{});
+    domain_split_.prepare(team);
     domain_steps_ = 0;
     due = true;
   }
@@ -392,7 +391,7 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
     const double waited = since(t1);
     for (std::size_t b = particle_blocks_mine.begin; b < particle_blocks_mine.end; ++b)
       if (waits(b)) force_block(b, mode, ForcePart::rest);
-    if (arranged) domain_busy_[me].seconds += since(t0) - waited;
+    if (arranged) domain_split_.record(threads, me, since(t0) - waited);
   }
   if (d.threads > 1) ++domain_steps_;
   if (bad) report_overlap_blow_up();

@@ -5,7 +5,7 @@
 // core wrote (docs/engine.md, "Threads"), and a lab sample's walls and shear bands put more
 // contacts on one side. Any split gives the same bits, so this changes only the speed. The
 // engine's domains use it (step.cpp, arrange_domains): prepare, record each thread's busy
-// time summed over many steps, update, then share.
+// time at every step, update after many steps, then share.
 
 #include <algorithm>
 #include <cstddef>
@@ -36,15 +36,18 @@ class ThreadSplit {
     };
     return {at(me), at(me + 1)};
   }
-  // Inside the pass, by thread `me` of `threads` once its share is done: its busy time [s].
+  // Inside the pass, by thread `me` of `threads` once its share is done: its busy time [s],
+  // added to what it recorded since prepare (the busy times of many passes may be summed
+  // before one update).
   void record(int threads, int me, double seconds) {
     if (threads <= 1) return;
     if (static_cast<int>(busy_.size()) != threads) return;  // a team size not prepared for
-    busy_[me].seconds = seconds;
+    busy_[me].seconds = std::max(busy_[me].seconds, 0.0) + seconds;
   }
-  // Before a pass with `threads` threads (one thread, outside the region): the busy times are
-  // reset, and the boundaries too if the team size changed. A pass on one thread leaves the
-  // boundaries as they are (none of the threads reports).
+  // Before a pass (or the first of the passes summed) with `threads` threads (one thread,
+  // outside the region): the busy times are reset, and the boundaries too if the team size
+  // changed. A pass on one thread leaves the boundaries as they are (none of the threads
+  // reports).
   void prepare(int threads) {
     if (threads > 1 && static_cast<int>(busy_.size()) != threads) {
       busy_.assign(threads, {});
@@ -53,7 +56,7 @@ class ThreadSplit {
     }
     for (Busy& b : busy_) b.seconds = -1.0;
   }
-  // After the pass (one thread): each boundary moves by a part of the difference of its two
+  // After the pass, or the passes summed (one thread): each boundary moves by a part of the difference of its two
   // threads' busy times, in proportion to their blocks, within [0, 1] and in order. Passes
   // whose threads did not all report leave the boundaries as they are.
   void update() {

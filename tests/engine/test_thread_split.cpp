@@ -90,6 +90,25 @@ TEST(ThreadSplit, BalancesWorkThatIsNotUniformOverTheBlocks) {
   for (double t : busy) EXPECT_NEAR(t, total / 3, 0.02 * total / 3);
 }
 
+TEST(ThreadSplit, SumsTheBusyTimesRecordedBetweenTwoUpdates) {
+  // Many passes recorded before one update (the engine's domains) move the boundary as one
+  // pass with the summed times would.
+  ThreadSplit summed(0.5), once(0.5);
+  summed.prepare(2);
+  once.prepare(2);
+  for (int pass = 0; pass < 10; ++pass) {
+    summed.record(2, 0, 1.0);
+    summed.record(2, 1, 3.0);
+  }
+  once.record(2, 0, 10.0);
+  once.record(2, 1, 30.0);
+  summed.update();
+  once.update();
+  EXPECT_EQ(summed.cuts(), once.cuts());
+  // thread 1 three times busier: gain 0.5 of the relative difference 0.5, over half the width
+  EXPECT_DOUBLE_EQ(summed.cuts()[0], 0.5 + 0.5 * 0.5 * 0.5);
+}
+
 TEST(ThreadSplit, KeepsItsBoundariesWhenAThreadDidNotReportOrOneThreadRanAndResetsForANewTeam) {
   ThreadSplit s;
   auto slow1 = [](std::size_t, int t) { return t == 1 ? 2e-6 : 1e-6; };
