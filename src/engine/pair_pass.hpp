@@ -88,8 +88,10 @@ inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 template <int W, bool Ledger, bool Dashpots, int B = W>
 struct PairPass {
   static_assert(W == B || W == 2 * B, "a pack spans one block of the table or two");
-  const Vec3 *x, *v, *w;  // particle positions [m], velocities [m/s], spins [rad/s]
-  const double* r;        // radii [m]
+  // The particles' positions [m], velocities [m/s], spins [rad/s] and radii [m], which the
+  // entries' ti, tj index: the particle arrays, or (mirrors) their copies.
+  const Vec3 *x, *v, *w;
+  const double* r;
   const std::uint32_t *ti, *tj;
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
@@ -105,6 +107,8 @@ struct PairPass {
   std::uint8_t* stale = nullptr;
   bool stream_rows = false;       // prefetch the table's rows ahead (prefetch_rows)
   std::uint32_t own_begin = 0, own_end = UINT32_MAX;
+  // The entries' particle indices where ti, tj index copies (mirrors; null: ti, tj).
+  const std::uint32_t *pi = nullptr, *pj = nullptr;
 
   // --- gap test ---
   Gap<double> gap(std::size_t k) const {
@@ -127,7 +131,7 @@ struct PairPass {
   void track(std::size_t k, bool touching) const {
     if (touching == static_cast<bool>(active[k])) return;
     if (stale)
-      for (const std::uint32_t p : {ti[k], tj[k]})
+      for (const std::uint32_t p : {pi ? pi[k] : ti[k], pj ? pj[k] : tj[k]})
         if (p >= own_begin && p < own_end) stale[p] = 1;
     if (!touching) {
       active[k] = 0;

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -275,6 +276,14 @@ class Simulation {
   ThreadSplit domain_split_{0.5};
   int domain_team_ = 1;    // the team whose busy times domain_split_ is summing
   int domain_steps_ = 0;   // steps summed since its last update
+  // The copies of the particles that the mirrors read (Domains::copy_source; not part of the
+  // state): written by each particle's thread after its drift, and whole at every arrangement.
+  struct ParticleCopies {
+    std::vector<Vec3> x, v, w;  // [m], [m/s], [rad/s]
+    std::vector<double> r;      // [m]
+  };
+  ParticleCopies copies_;
+  void copy_particles(std::span<const std::uint32_t> slots);  // from the particle arrays
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)

@@ -121,19 +121,29 @@ void Simulation::integrate_first_half(const AffineMap map) {
     }
     return bad;
   };
-  // Each thread its domain's particles (particle_share), the packs and then the rest.
+  // Each thread its domain's particles (particle_share), the packs and then the rest; then the
+  // copies of them that other threads' mirrors read (Domains::copy_source). A team without
+  // domains leaves the copies to one thread afterwards.
   constexpr std::size_t W = kPackWidth;
-  int any = 0;
+  const Domains& d = pairs_.domains();
+  int any = 0, copied = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]
-#pragma omp parallel reduction(| : any) reduction(max : moved2) if (n >= parallel_min_items())
+#pragma omp parallel reduction(| : any) reduction(+ : copied) reduction(max : moved2) \
+    if (n >= parallel_min_items())
   {
-    const Share mine = particle_share(omp_get_num_threads(), omp_get_thread_num());
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+    const Share mine = particle_share(threads, me);
     std::size_t i = mine.begin;
     if constexpr (W > 1)
       for (; i + W <= mine.end; i += W)
         any |= advance.template operator()<Pack<W>>(i, moved2) ? 1 : 0;
     for (; i < mine.end; ++i) any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
+    if (d.threads > 1 && threads == d.threads) {
+      copy_particles(std::span(d.export_slot).subspan(d.exports[me], d.exports[me + 1] - d.exports[me]));
+      ++copied;
+    }
   }
+  if (d.threads > 1 && copied != d.threads) copy_particles(d.export_slot);
   if (any) check_blow_up_particles();  // finds the worst particle and throws
   moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
 }
@@ -317,6 +327,24 @@ void Simulation::arrange_domains(const int team) {
   for (int t = 0; t < team; ++t) cut[t] = domain_split_.share(blocks, team, t).begin;
   if (team > 1 && d.threads == team && cut == d.particle_block) return;  // no block moved
   pairs_.arrange(team, cut);
+  const std::size_t slots = d.copy_source.size();
+  copies_.x.resize(slots);
+  copies_.v.resize(slots);
+  copies_.w.resize(slots);
+  copies_.r.resize(slots);
+  for (std::size_t s = 0; s < slots; ++s) copies_.r[s] = P_.radius[d.copy_source[s]];
+  copy_particles(d.export_slot);
+}
+
+// The copies' slots `slots` from the particle arrays (Domains::copy_source).
+void Simulation::copy_particles(const std::span<const std::uint32_t> slots) {
+  const std::uint32_t* const source = pairs_.domains().copy_source.data();
+  for (const std::uint32_t s : slots) {
+    const std::uint32_t p = source[s];
+    copies_.x[s] = P_.x[p];
+    copies_.v[s] = P_.v[p];
+    copies_.w[s] = P_.w[p];
+  }
 }
 
 namespace {
