@@ -139,7 +139,8 @@ void Simulation::integrate_first_half(const AffineMap map) {
         any |= advance.template operator()<Pack<W>>(i, moved2) ? 1 : 0;
     for (; i < mine.end; ++i) any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
     if (d.threads > 1 && threads == d.threads) {
-      copy_particles(std::span(d.export_slot).subspan(d.exports[me], d.exports[me + 1] - d.exports[me]));
+      const std::span<const std::uint32_t> slots(d.export_slot);
+      copy_particles(slots.subspan(d.exports[me], d.exports[me + 1] - d.exports[me]));
       ++copied;
     }
   }

@@ -291,7 +291,8 @@ void expect_arranged(const PairTable& t, const PairTable& plain, int threads,
   ASSERT_EQ(d.copies.back(), d.copy_source.size());
   for (int u = 0; u < threads; ++u)
     for (std::size_t m = d.mirror[u]; m < d.mirror_end[u]; ++m)
-      for (const auto& [slot, particle] : {std::pair{t.copy_i[m], t.i[m]}, std::pair{t.copy_j[m], t.j[m]}}) {
+      for (const auto& [slot, particle] :
+           {std::pair{t.copy_i[m], t.i[m]}, std::pair{t.copy_j[m], t.j[m]}}) {
         EXPECT_GE(slot, d.copies[u]) << "mirror " << m;
         EXPECT_LT(slot, d.copies[u + 1]) << "mirror " << m;
         EXPECT_EQ(d.copy_source[slot], particle) << "mirror " << m;
