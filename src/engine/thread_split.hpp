@@ -56,9 +56,9 @@ class ThreadSplit {
     }
     for (Busy& b : busy_) b.seconds = -1.0;
   }
-  // After the pass, or the passes summed (one thread): each boundary moves by a part of the difference of its two
-  // threads' busy times, in proportion to their blocks, within [0, 1] and in order. Passes
-  // whose threads did not all report leave the boundaries as they are.
+  // After the pass, or the passes summed (one thread): each boundary moves by a part of the
+  // difference of its two threads' busy times, in proportion to their blocks, within [0, 1]
+  // and in order. Passes whose threads did not all report leave the boundaries as they are.
   void update() {
     const int threads = static_cast<int>(busy_.size());
     if (threads <= 1) return;
