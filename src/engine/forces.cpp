@@ -4,6 +4,7 @@
 // order (step.cpp).
 
 #include <algorithm>
+#include <array>
 
 #include "core/parallel.hpp"
 
@@ -121,20 +122,38 @@ bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
   return wall_range(pass, begin, end);
 }
 
-void Simulation::sum_wall_forces() {
-  for (walls::Wall& wall : walls_) {
-    wall.force = {};
-    wall.contact_stiffness = 0.0;
-    wall.contacts = 0;
+// The walls' forces, contact stiffnesses and contact counts, and with the ledger the wall
+// contacts' dissipation of this step (wall_dissipation_), from the wall table's outputs, by
+// (particle id, wall): independent of threads and particle order. The dissipation is summed
+// in blocks of kReductionBlock entries of that order, each in order, then the blocks in order
+// (as block_sum, reduction.hpp). The sums are kept in locals: the walls' members would carry
+// each of them through memory from one entry to the next.
+void Simulation::sum_wall_contacts() {
+  std::array<Vec3, walls::kWallCount> force{};
+  std::array<double, walls::kWallCount> stiffness{};
+  std::array<int, walls::kWallCount> contacts{};
+  const WallContactTable& t = wall_contacts_;
+  const std::size_t n = t.by_id.size();
+  contact::Dissipation dissipated{};
+  for (std::size_t begin = 0; begin < n; begin += kReductionBlock) {
+    contact::Dissipation block{};
+    for (std::size_t e = begin; e < std::min(n, begin + kReductionBlock); ++e) {
+      const std::uint32_t k = t.by_id[e];
+      if (!t.active[k]) continue;
+      const int q = t.wall[k];
+      force[q] += t.out[k].force_i;
+      stiffness[q] += t.params[k].K_n;
+      ++contacts[q];
+      if (cfg_.ledger) block += t.dissipation[k];
+    }
+    dissipated += block;
   }
-  // By (particle id, wall): independent of threads and particle order.
-  for (const std::uint32_t k : wall_contacts_.by_id) {
-    if (!wall_contacts_.active[k]) continue;
-    walls::Wall& wall = walls_[wall_contacts_.wall[k]];
-    wall.force += wall_contacts_.out[k].force_i;
-    wall.contact_stiffness += wall_contacts_.params[k].K_n;
-    ++wall.contacts;
+  for (int q = 0; q < walls::kWallCount; ++q) {
+    walls_[q].force = force[q];
+    walls_[q].contact_stiffness = stiffness[q];
+    walls_[q].contacts = contacts[q];
   }
+  wall_dissipation_ = dissipated;
 }
 
 }  // namespace granlab::engine

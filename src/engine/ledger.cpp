@@ -53,10 +53,7 @@ void Simulation::accumulate_dissipation() {
   // The pairs' blocks were summed by pair_share (forces.cpp), in block order here.
   Dissipation pairs{};
   for (const Dissipation& b : pair_dissipation_blocks_) pairs += b;
-  const Dissipation wall = block_sum<Dissipation>(wall_contacts_.size(), [&](std::size_t e) {
-    const std::uint32_t k = wall_contacts_.by_id[e];  // by (particle id, wall)
-    return wall_contacts_.active[k] ? wall_contacts_.dissipation[k] : Dissipation{};
-  });
+  const Dissipation wall = wall_dissipation_;  // summed by sum_wall_contacts (forces.cpp)
   Dissipation s = pairs;
   s += wall;
   ledger_.dissipated += s;

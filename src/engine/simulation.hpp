@@ -209,7 +209,7 @@ class Simulation {
   bool pair_share_on(Share blocks, Share mirrors, Share particles, double dt_eval, bool stream_rows);
   bool wall_share(Share particles, double dt_eval);
   template <bool Ledger> bool wall_share_as(Share particles, double dt_eval);
-  void sum_wall_forces();
+  void sum_wall_contacts();
   void check_blow_up_particles() const;   // checks.cpp
   // Non-finite state, or moving more than max_step_fraction of its radius in one step
   // (|v| Δt > frac r, or a surface speed |ω| r Δt > frac r).
@@ -269,6 +269,7 @@ class Simulation {
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of force_block
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of pair_share
+  contact::Dissipation wall_dissipation_;  // the wall contacts' of the step (sum_wall_contacts)
   // The threads' domains (not part of the state: any split gives the same bits): their
   // boundaries in particle blocks, moved towards equal busy times every kDomainPeriod steps
   // from the busy times summed over those steps.

@@ -370,8 +370,9 @@ double since(const double t0) { return omp_get_wtime() - t0; }
 // thread's pair pass reads (Domains::waits) is kicked only once every thread has evaluated its
 // pairs. So each thread first takes the sums of all its blocks and the kicks of those that do
 // not wait, then, when every thread has evaluated its pairs, the other kicks: the threads wait
-// for each other only where their domains meet, and only for the kicks. Any arrangement gives
-// the same bits.
+// for each other only where their domains meet, and only for the kicks. The first thread also
+// takes the walls' sums (sum_wall_contacts), once every thread's wall pass is done, while the
+// others finish their own work. Any arrangement gives the same bits.
 double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   const std::size_t np = P_.size(), npairs = pairs_.size();
   const std::size_t pair_blocks = (npairs + kReductionBlock - 1) / kReductionBlock;
@@ -386,7 +387,7 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   const int team = parallel ? std::max(1, omp_get_max_threads()) : 1;
   arrange_domains(team);
   const Domains& d = pairs_.domains();
-  std::atomic<int> pairs_done{0};
+  std::atomic<int> walls_done{0}, pairs_done{0};
   double law_s = 0.0;  // the first thread's time in the contact law
   int bad = 0;  // an overlap exceeded the blow-up limit
 #pragma omp parallel num_threads(team) reduction(| : bad) if (team > 1)
@@ -407,6 +408,7 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
                                                   : none;
     const double t0 = omp_get_wtime();
     bad |= wall_share(particles, dt_eval) ? 1 : 0;
+    walls_done.fetch_add(1, std::memory_order_release);
     bad |= pair_share(blocks, mirrors, particles, dt_eval) ? 1 : 0;
     pairs_done.fetch_add(1, std::memory_order_release);
     if (me == 0) law_s = since(t0);
@@ -415,6 +417,10 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
     auto waits = [&](std::size_t b) { return arranged && d.waits[b] != 0; };
     for (std::size_t b = particle_blocks_mine.begin; b < particle_blocks_mine.end; ++b)
       force_block(b, mode, waits(b) ? ForcePart::sums : ForcePart::all);
+    if (me == 0) {  // the walls' sums, while the other threads may still be at work
+      wait_until(walls_done, threads);
+      sum_wall_contacts();
+    }
     const double t1 = omp_get_wtime();
     wait_until(pairs_done, threads);
     const double waited = since(t1);
@@ -425,7 +431,6 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   if (d.threads > 1) ++domain_steps_;
   if (bad) report_overlap_blow_up();
   damping_zero_ = cfg_.local_damping == 0.0;
-  sum_wall_forces();
   if (cfg_.ledger && step_ > 0) {  // the setup evaluation moves nothing
     DampingWork total;
     for (const DampingWork& part : damping_work_) {
