@@ -203,8 +203,9 @@ inline constexpr std::size_t kPrefetchAhead = 8;  // particles
 // (+ gravity), the local damping F_d = −α|F| sign(v), M_d = −α|M| sign(ω), and (kick) the
 // second half kick v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2. With the ledger, also
 // D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ (Δx = v Δt, Δθ = ω Δt: the half-step velocities
-// that moved the particles) and W_g = m g·Δx, summed into the block's slot (the same bits at
-// any thread count). Without local damping (α = 0) the damping terms are exact zeros: once
+// that moved the particles) and W_g = m g·Δx, summed into the block's slot: lane by lane over
+// its packs, the lanes' sums then in lane order, then the remainder (the same bits at any
+// thread count). Without local damping (α = 0) the damping terms are exact zeros: once
 // the arrays hold only zeros they are neither computed, stored nor added (F + (±0) = F: the
 // same bits, F never being −0). `part`: the sums only, the rest only (once the sums are
 // taken), or both.
@@ -233,8 +234,9 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
   const double* const inv_mass = P_.inv_mass.data();
   const double* const inv_inertia = P_.inv_inertia.data();
   // Particles p .. p + width(S) − 1, their contact sums taken: the local damping, the
-  // ledger's terms (added lane by lane, in particle order) and the second half-kick.
-  auto finish = [&]<class S>(std::size_t p, DampingWork& sum) {
+  // ledger's terms (added to `dissipated` and `gravity`, one sum per lane) and the second
+  // half-kick. Always inlined: GCC keeps the ledger's variant out of line otherwise.
+  auto finish = [&]<class S>(std::size_t p, S& dissipated, S& gravity) __attribute__((always_inline)) {
     using V = VecOf<S>;
     const V force = vecs_at<S>(force_out + p), m = vecs_at<S>(torque_out + p);
     const V vp = vecs_at<S>(v + p), wp = vecs_at<S>(w + p);
@@ -246,7 +248,7 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
         const S e = S(-0.5) *
                     (dot(vecs_at<S>(fd_io + p) + fd, vp) + dot(vecs_at<S>(md_io + p) + md, wp)) *
                     S(dt);
-        for (int l = 0; l < Lanes<S>::width; ++l) sum.dissipated += lane(e, l);
+        dissipated += e;
       }
       put_vecs<S>(fd_io + p, fd);
       put_vecs<S>(md_io + p, md);
@@ -255,7 +257,7 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
     }
     if constexpr (Ledger) {
       const S e = dot(V{S(g.x), S(g.y), S(g.z)} * values_at<S>(mass + p), vp) * S(dt);
-      for (int l = 0; l < Lanes<S>::width; ++l) sum.gravity += lane(e, l);
+      gravity += e;
     }
     if (kick) {
       V vk = vp, wk = wp;
@@ -280,9 +282,15 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
   constexpr std::size_t W = kPackWidth;
   static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
   std::size_t p = begin;
-  if constexpr (W > 1)
-    for (; p + W <= end; p += W) finish.template operator()<Pack<W>>(p, sum);
-  for (; p < end; ++p) finish.template operator()<double>(p, sum);
+  if constexpr (W > 1) {
+    Pack<W> dissipated(0.0), gravity(0.0);
+    for (; p + W <= end; p += W) finish.template operator()<Pack<W>>(p, dissipated, gravity);
+    for (int l = 0; l < static_cast<int>(W); ++l) {
+      sum.dissipated += lane(dissipated, l);
+      sum.gravity += lane(gravity, l);
+    }
+  }
+  for (; p < end; ++p) finish.template operator()<double>(p, sum.dissipated, sum.gravity);
   if constexpr (Ledger) damping_work_[b] = sum;
 }
 
