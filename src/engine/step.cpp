@@ -236,7 +236,8 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
   // Particles p .. p + width(S) − 1, their contact sums taken: the local damping, the
   // ledger's terms (added to `dissipated` and `gravity`, one sum per lane) and the second
   // half-kick. Always inlined: GCC keeps the ledger's variant out of line otherwise.
-  auto finish = [&]<class S>(std::size_t p, S& dissipated, S& gravity) __attribute__((always_inline)) {
+  auto finish = [&]<class S>(std::size_t p, S& dissipated, S& gravity)
+                    __attribute__((always_inline)) {
     using V = VecOf<S>;
     const V force = vecs_at<S>(force_out + p), m = vecs_at<S>(torque_out + p);
     const V vp = vecs_at<S>(v + p), wp = vecs_at<S>(w + p);
