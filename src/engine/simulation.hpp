@@ -269,7 +269,7 @@ class Simulation {
   };
   std::vector<DampingWork> damping_work_;  // per-block sums of force_block
   std::vector<contact::Dissipation> pair_dissipation_blocks_;  // per-block sums of pair_share
-  contact::Dissipation wall_dissipation_;  // the wall contacts' of the step (sum_wall_contacts)
+  contact::Dissipation wall_dissipation_;  // the wall contacts' this step (sum_wall_contacts)
   // The threads' domains (not part of the state: any split gives the same bits): their
   // boundaries in particle blocks, moved towards equal busy times every kDomainPeriod steps
   // from the busy times summed over those steps.
