@@ -368,6 +368,42 @@ template <int W>
 #endif
   for (int l = 0; l < W; ++l) a[l] = {p.x[l], p.y[l], p.z[l]};
 }
+// W consecutive records of N doubles from N packs of W lanes (a transposing store):
+// a[l N + f] = rows[f][l], for every lane l and value f.
+template <int W, int N>
+[[gnu::always_inline]] inline void store_records(double* a, const Pack<W> (&rows)[N]) {
+#if defined(GRANLAB_PACK_X86) && defined(__AVX__)
+  if constexpr (W == 4 && N >= 4) {  // 4 × 4 transposes: 8 shuffles for 4 values of 4 records
+    auto transpose = [&](int f) {
+      const __m256d r0 = (__m256d)rows[f].v, r1 = (__m256d)rows[f + 1].v;
+      const __m256d r2 = (__m256d)rows[f + 2].v, r3 = (__m256d)rows[f + 3].v;
+      const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+      const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+      _mm256_storeu_pd(a + f, _mm256_permute2f128_pd(t0, t2, 0x20));          // lane 0
+      _mm256_storeu_pd(a + N + f, _mm256_permute2f128_pd(t1, t3, 0x20));      // lane 1
+      _mm256_storeu_pd(a + 2 * N + f, _mm256_permute2f128_pd(t0, t2, 0x31));  // lane 2
+      _mm256_storeu_pd(a + 3 * N + f, _mm256_permute2f128_pd(t1, t3, 0x31));  // lane 3
+    };
+    int f = 0;
+    for (; f + 4 <= N; f += 4) transpose(f);
+    for (; f < N; ++f)
+      for (int l = 0; l < 4; ++l) a[l * N + f] = rows[f][l];
+    return;
+  }
+  if constexpr (W == 8) {  // the two halves of 4
+    Pack<4> lo[N], hi[N];
+    for (int f = 0; f < N; ++f) {
+      lo[f] = low_half(rows[f]);
+      hi[f] = high_half(rows[f]);
+    }
+    store_records<4, N>(a, lo);
+    store_records<4, N>(a + 4 * N, hi);
+    return;
+  }
+#endif
+  for (int l = 0; l < W; ++l)
+    for (int f = 0; f < N; ++f) a[l * N + f] = rows[f][l];
+}
 // a[0..W-1] = p (one vector store).
 template <int W>
 [[gnu::always_inline]] inline void store(double* a, const Pack<W>& p) {

@@ -4,6 +4,7 @@
 // identified by the stable ids of its bodies: at every rebuild (and particle re-sort) the
 // history of each active contact is carried over to the new candidate with the same ids.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -57,7 +58,7 @@ static_assert(sizeof(ContactRecord) == 2 * 8 + sizeof(contact::ContactParams) +
               "ContactRecord has hidden padding");
 
 // What the pair table keeps value by value (lane_columns.hpp), each list named once: the
-// history (contact::for_each_state_value) and the last forces. The springs and limits the law
+// history (contact::for_each_state_value). The springs and limits the law
 // reads are not among them: the pair pass derives them from the two radii
 // (contact::sphere_sphere_springs), as when the contact formed.
 struct StateValues {
@@ -67,40 +68,42 @@ struct StateValues {
   template <class X, class F>
   [[gnu::always_inline]] static void each(X& x, F&& f) { contact::for_each_state_value(x, f); }
 };
-struct ForceValues {
-  template <class S>
-  using Of = BasicContactForces<VecOf<S>>;
-  static constexpr int count = 9;
-  static constexpr int force_i = 0, torque_i = 3, torque_j = 6;  // the first value of each
-  template <class X, class F>
-  [[gnu::always_inline]] static void each(X& x, F&& f) {
-    f(x.force_i.x);
-    f(x.force_i.y);
-    f(x.force_i.z);
-    f(x.torque_i.x);
-    f(x.torque_i.y);
-    f(x.torque_i.z);
-    f(x.torque_j.x);
-    f(x.torque_j.y);
-    f(x.torque_j.z);
-  }
+// The last forces of one pair as the per-particle sums read them (Simulation::sum_contact_forces):
+// each particle's side, its moment and the force on it, in 48 contiguous bytes — i reads
+// [torque_i, force_i], j reads [force_i, torque_j] (and negates the force) — so that a side
+// spans one cache line or two, wherever the pair is in memory.
+struct PairForces {
+  Vec3 torque_i;  // moment about i's centre [N m]
+  Vec3 force_i;   // total force on i [N]
+  Vec3 torque_j;  // moment about j's centre [N m]
+  static constexpr int count = 9;  // doubles
+  PairForces() = default;
+  explicit PairForces(const ContactForces& f) : torque_i(f.torque_i), force_i(f.force_i), torque_j(f.torque_j) {}
+  ContactForces forces() const { return {force_i, torque_i, torque_j}; }
+  // The moment about the centre of the pair's i (as_j = 0) or j (as_j = 1), without a branch.
+  const Vec3& torque_on(std::uint32_t as_j) const { return (&torque_i)[2 * as_j]; }
+  const double* values() const { return &torque_i.x; }
+  double* values() { return &torque_i.x; }
 };
+static_assert(sizeof(PairForces) == PairForces::count * sizeof(double) &&
+                  offsetof(PairForces, torque_j) == 2 * sizeof(Vec3),
+              "PairForces is nine doubles in a row");
 // The width of the pair table's blocks: that of the engine's packs.
 template <int W>
 struct PairColumns {
   LaneColumns<StateValues, W> state;  // valid while active
-  LaneColumns<ForceValues, W> out;    // last evaluation (zero while not active)
+  std::vector<PairForces> out;        // last evaluation (zero while not active)
   void assign(std::size_t n) {
     state.assign(n);
-    out.assign(n);
+    out.assign(n, PairForces{});
   }
   void resize(std::size_t n) {  // the first entries keep their values
     state.resize(n);
-    out.resize(n);
+    out.resize(n, PairForces{});
   }
   // What one entry takes in the two [bytes].
   static constexpr std::size_t bytes_per_entry() {
-    return sizeof(double) * (StateValues::count + ForceValues::count);
+    return sizeof(double) * StateValues::count + sizeof(PairForces);
   }
 };
 
@@ -171,14 +174,14 @@ class PairTable {
   // which the pair pass derives again from the radii (read here by the one-contact law, by
   // the dashpots and by measurements).
   std::vector<contact::ContactParams> params;
-  // The history and the last forces, in blocks of the engine's pack width: the pair pass
-  // streams them (pair_pass.hpp).
+  // The history, in blocks of the engine's pack width, and the last forces, pair by pair: the
+  // pair pass streams them (pair_pass.hpp).
   PairColumns<kPackWidth> columns;
   void set_params(std::size_t k, const contact::ContactParams& p) { params[k] = p; }
   contact::ContactState state_of(std::size_t k) const { return columns.state.get(k); }
   void set_state(std::size_t k, const contact::ContactState& s) { columns.state.set(k, s); }
-  ContactForces out_of(std::size_t k) const { return columns.out.get(k); }
-  void set_out(std::size_t k, const ContactForces& o) { columns.out.set(k, o); }
+  ContactForces out_of(std::size_t k) const { return columns.out[k].forces(); }
+  void set_out(std::size_t k, const ContactForces& o) { columns.out[k] = PairForces(o); }
   // Per particle p, its pairs k sorted by partner id: inc[inc_start[p] .. inc_start[p+1]).
   // As i is the lower id, the partners of lower id (p is j) come first: p is j of the pairs
   // in [inc_start[p], inc_mid[p]) and i of those in [inc_mid[p], inc_start[p+1]).

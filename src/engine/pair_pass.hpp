@@ -137,7 +137,7 @@ struct PairPass {
       active[k] = 0;
       flags[k] = 0;
       columns->state.set(k, {});
-      columns->out.set(k, {});  // the per-particle sums add it unconditionally
+      columns->out[k] = {};  // zero while not active (pack keeps it so)
     } else {
       params[k] = contact::sphere_sphere_params(model, r[ti[k]], r[tj[k]]);
       columns->state.set(k, {});
@@ -174,10 +174,11 @@ struct PairPass {
   // in the cache from one step to the next (stream_rows): the hardware's own prefetching does
   // not keep ahead of the table's streams then (docs/benchmark.md, "What bounds each case").
   void prefetch_rows(std::size_t k) const {
-    for (std::size_t h = 0; h < W; h += B) {
-      columns->state.template prefetch_block<false>(k + h);
-      columns->out.template prefetch_block<true>(k + h);
-    }
+    for (std::size_t h = 0; h < W; h += B) columns->state.template prefetch_block<false>(k + h);
+    const char* const first = reinterpret_cast<const char*>(columns->out.data() + k);
+    constexpr std::size_t bytes = W * sizeof(PairForces);
+    for (std::size_t at = 0; at < bytes; at += 64) __builtin_prefetch(first + at, 1, 3);
+    __builtin_prefetch(first + bytes - 1, 1, 3);
   }
 
   // --- the law (docs/contact-model.md, "The law, in order") ---
@@ -190,7 +191,7 @@ struct PairPass {
     contact::ContactState s = columns->state.get(k);
     const contact::ContactResult res = contact::evaluate_as<Ledger, Dashpots>(params[k], s, m);
     columns->state.set(k, s);
-    columns->out.set(k, {res.force_i, res.torque_i, res.torque_j});
+    columns->out[k] = PairForces({res.force_i, res.torque_i, res.torque_j});
     flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
     if constexpr (Ledger) dissipated += res.dissipated;
     return m.u_n > max_overlap_fraction * std::min(r[i], r[j]);
@@ -217,7 +218,14 @@ struct PairPass {
       });
     const auto res = contact::evaluate_as<Ledger, Dashpots>(p, s, m);
     columns->state.template store_where<W>(k, s, on);
-    columns->out.template store_where<W>(k, {res.force_i, res.torque_i, res.torque_j}, on);
+    {  // the lanes not touching hold zero forces (track), and keep them
+      auto kept = [&](const Pack<W>& value) { return select(on, value, Pack<W>(0.0)); };
+      const Pack<W> out[PairForces::count] = {
+          kept(res.torque_i.x), kept(res.torque_i.y), kept(res.torque_i.z),
+          kept(res.force_i.x),  kept(res.force_i.y),  kept(res.force_i.z),
+          kept(res.torque_j.x), kept(res.torque_j.y), kept(res.torque_j.z)};
+      store_records<W>(columns->out[k].values(), out);
+    }
     const Mask<W> sliding = res.sliding && on, rolling = res.rolling && on,
                   twisting = res.twisting && on;
     // flags_of, four lanes (bytes) at a time: kSliding = 1, kRolling = 2, kTwisting = 4

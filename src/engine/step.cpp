@@ -63,14 +63,9 @@ template <class V>
   return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
 }
 // The side of a pair a particle's sums read (sum_contact_forces): as_j = 1 where the particle
-// is the pair's j, else 0. side_sign: −1 or +1 (the sign bit set from as_j, no branch);
-// torque_row: the outputs' first value of the torque about that particle's centre.
+// is the pair's j, else 0. side_sign: −1 or +1 (the sign bit set from as_j, no branch).
 [[gnu::always_inline]] inline double side_sign(std::uint32_t as_j) {
   return std::bit_cast<double>(std::uint64_t{0x3FF0000000000000} | std::uint64_t{as_j} << 63);
-}
-[[gnu::always_inline]] inline int torque_row(std::uint32_t as_j) {
-  using V = ForceValues;
-  return V::torque_i + (V::torque_j - V::torque_i) * static_cast<int>(as_j);
 }
 }  // namespace
 
@@ -160,14 +155,13 @@ void Simulation::integrate_first_half(const AffineMap map) {
 inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
   if (pairs_.stale[p]) pairs_.refresh_touching(p);  // its pairs opened or closed
   const std::uint32_t* act = pairs_.act.data();
-  const auto& out = pairs_.columns.out;
-  using V = ForceValues;
+  const PairForces* out = pairs_.columns.out.data();
   const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
   for (std::uint32_t e = pairs_.inc_start[p]; e < end; ++e) {
     const std::uint32_t as_j = e < mid ? 1u : 0u;  // (no branch: a flag)
-    const std::uint32_t k = act[e];
-    f += side_sign(as_j) * out.vec(k, V::force_i);
-    m += out.vec(k, torque_row(as_j));
+    const PairForces& k = out[act[e]];
+    f += side_sign(as_j) * k.force_i;
+    m += k.torque_on(as_j);
   }
   const std::uint32_t w0 = wall_contacts_.first[p];
   for (std::uint32_t q = w0; q < w0 + wall_contacts_.count[p]; ++q) {
@@ -178,19 +172,17 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
 }
 
 // Start fetching the outputs that sum_contact_forces(p) will read, a few particles ahead: at 40k
-// spheres they are no longer in the cache (docs/benchmark.md, "Where the time goes").
+// spheres they are no longer in the cache (docs/benchmark.md, "Where the time goes"). A side
+// of a pair is 48 bytes from the pair's first (i) or its fourth value (j): two lines at most.
 inline void Simulation::prefetch_contact_forces(std::size_t p) const {
   if (pairs_.stale[p]) return;  // its lists are filtered again before they are read
   const std::uint32_t* act = pairs_.act.data();
-  const auto& out = pairs_.columns.out;
-  using V = ForceValues;
+  const PairForces* out = pairs_.columns.out.data();
   const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
   for (std::uint32_t e = pairs_.inc_start[p]; e < end; ++e) {  // one loop, as the sums
-    const std::uint32_t k = act[e];
-    for (int f : {static_cast<int>(V::force_i), torque_row(e < mid ? 1u : 0u)}) {
-      __builtin_prefetch(out.address(k, f));  // rows f .. f+2 span at most two lines
-      __builtin_prefetch(out.address(k, f + 2));
-    }
+    const double* side = out[act[e]].values() + (e < mid ? 3 : 0);
+    __builtin_prefetch(side);
+    __builtin_prefetch(side + 5);
   }
 }
 

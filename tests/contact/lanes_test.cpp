@@ -97,6 +97,33 @@ void expect_vecs_round_trip() {
 TEST(Pack, ConsecutiveVectorsLoadAndStoreAsLanes4) { expect_vecs_round_trip<4>(); }
 TEST(Pack, ConsecutiveVectorsLoadAndStoreAsLanes8) { expect_vecs_round_trip<8>(); }
 
+// store_records: N packs of W lanes as W consecutive records of N doubles, every value in its
+// place and nothing written outside the records (the AVX path transposes 4 × 4 blocks and
+// stores the values past the last whole block lane by lane).
+template <int W, int N>
+void expect_records_in_place() {
+  constexpr int size = W * N + 2;
+  Pack<W> rows[N];
+  for (int f = 0; f < N; ++f) rows[f] = Pack<W>::from_lanes([&](int l) { return 100.0 * l + f + 0.5; });
+  for (int o = 0; o < 2; ++o) {  // at two alignments
+    double a[size];
+    for (double& x : a) x = -1.0;
+    store_records<W>(a + o, rows);
+    for (int e = 0; e < size; ++e) {
+      const int k = e - o;
+      const double want = k >= 0 && k < W * N ? 100.0 * (k / N) + k % N + 0.5 : -1.0;
+      EXPECT_TRUE(same_bits(a[e], want)) << "W " << W << " N " << N << " at " << e;
+    }
+  }
+}
+TEST(Pack, LanesStoreAsConsecutiveRecords) {
+  expect_records_in_place<4, 9>();
+  expect_records_in_place<8, 9>();
+  expect_records_in_place<4, 3>();
+  expect_records_in_place<8, 4>();
+  expect_records_in_place<4, 8>();
+}
+
 TEST(Pack, TheBuildsWidthIsOneOfTheTestedOnes) {
   EXPECT_TRUE(kPackWidth == 1 || kPackWidth == 4 || kPackWidth == 8) << kPackWidth;
 }

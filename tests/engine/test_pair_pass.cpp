@@ -137,7 +137,7 @@ void expect_packs_match_one_by_one(std::uint64_t seed, bool stream_rows = false)
       // every entry, touching or not: the ones apart hold zero history and forces in both
       const contact::ContactState a = scalar.columns.state.get(k), b = packed.columns.state.get(k);
       ASSERT_TRUE(same_bits(a, b)) << "history of entry " << k << " at step " << step;
-      const ContactForces p = scalar.columns.out.get(k), q = packed.columns.out.get(k);
+      const ContactForces p = scalar.columns.out[k].forces(), q = packed.columns.out[k].forces();
       ASSERT_TRUE(same_bits(p.force_i, q.force_i) && same_bits(p.torque_i, q.torque_i) &&
                   same_bits(p.torque_j, q.torque_j))
           << "forces of entry " << k << " at step " << step;
