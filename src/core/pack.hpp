@@ -15,6 +15,7 @@
 // blocks of 4 where that pays.
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <utility>
@@ -368,24 +369,34 @@ template <int W>
 #endif
   for (int l = 0; l < W; ++l) a[l] = {p.x[l], p.y[l], p.z[l]};
 }
+#if defined(GRANLAB_PACK_X86) && defined(__AVX__)
+namespace pack_detail {
+// The 4 × 4 transpose: out[f][l] = in[l][f] (its own inverse), in 8 shuffles.
+[[gnu::always_inline]] inline void transpose4(const __m256d (&in)[4], __m256d (&out)[4]) {
+  const __m256d t0 = _mm256_unpacklo_pd(in[0], in[1]), t1 = _mm256_unpackhi_pd(in[0], in[1]);
+  const __m256d t2 = _mm256_unpacklo_pd(in[2], in[3]), t3 = _mm256_unpackhi_pd(in[2], in[3]);
+  out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+  out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+  out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+}  // namespace pack_detail
+#endif
+
 // W consecutive records of N doubles from N packs of W lanes (a transposing store):
 // a[l N + f] = rows[f][l], for every lane l and value f.
 template <int W, int N>
 [[gnu::always_inline]] inline void store_records(double* a, const Pack<W> (&rows)[N]) {
 #if defined(GRANLAB_PACK_X86) && defined(__AVX__)
-  if constexpr (W == 4 && N >= 4) {  // 4 × 4 transposes: 8 shuffles for 4 values of 4 records
-    auto transpose = [&](int f) {
-      const __m256d r0 = (__m256d)rows[f].v, r1 = (__m256d)rows[f + 1].v;
-      const __m256d r2 = (__m256d)rows[f + 2].v, r3 = (__m256d)rows[f + 3].v;
-      const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
-      const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
-      _mm256_storeu_pd(a + f, _mm256_permute2f128_pd(t0, t2, 0x20));          // lane 0
-      _mm256_storeu_pd(a + N + f, _mm256_permute2f128_pd(t1, t3, 0x20));      // lane 1
-      _mm256_storeu_pd(a + 2 * N + f, _mm256_permute2f128_pd(t0, t2, 0x31));  // lane 2
-      _mm256_storeu_pd(a + 3 * N + f, _mm256_permute2f128_pd(t1, t3, 0x31));  // lane 3
-    };
+  if constexpr (W == 4 && N >= 4) {  // 4 × 4 transposes for 4 values of 4 records at a time
     int f = 0;
-    for (; f + 4 <= N; f += 4) transpose(f);
+    for (; f + 4 <= N; f += 4) {
+      __m256d lanes[4];
+      pack_detail::transpose4({(__m256d)rows[f].v, (__m256d)rows[f + 1].v, (__m256d)rows[f + 2].v,
+                               (__m256d)rows[f + 3].v},
+                              lanes);
+      for (int l = 0; l < 4; ++l) _mm256_storeu_pd(a + l * N + f, lanes[l]);
+    }
     for (; f < N; ++f)
       for (int l = 0; l < 4; ++l) a[l * N + f] = rows[f][l];
     return;
@@ -403,6 +414,43 @@ template <int W, int N>
 #endif
   for (int l = 0; l < W; ++l)
     for (int f = 0; f < N; ++f) a[l * N + f] = rows[f][l];
+}
+// The first N doubles of W records of `stride` doubles, the records at a + idx[l] stride, as
+// N packs of W lanes (a transposing gather): rows[f][l] = a[idx[l] stride + f].
+template <int W, int N, class Index>
+[[gnu::always_inline]] inline void gather_records(const double* a, std::size_t stride,
+                                                  const Index* idx, Pack<W> (&rows)[N]) {
+#if defined(GRANLAB_PACK_X86) && defined(__AVX__)
+  if constexpr (W == 4 && (N == 4 || N == 6)) {  // a 4 × 4 transpose, and two values by unpacks
+    const double* p[4];
+    for (int l = 0; l < 4; ++l) p[l] = a + static_cast<std::size_t>(idx[l]) * stride;
+    __m256d values[4];
+    pack_detail::transpose4({_mm256_loadu_pd(p[0]), _mm256_loadu_pd(p[1]), _mm256_loadu_pd(p[2]),
+                             _mm256_loadu_pd(p[3])},
+                            values);
+    using D = pack_detail::D<4>;
+    for (int f = 0; f < 4; ++f) rows[f] = Pack<4>((D)values[f]);
+    if constexpr (N == 6) {
+      const __m256d A = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[0] + 4)),
+                                             _mm_loadu_pd(p[2] + 4), 1);  // 4 5 of lanes 0, 2
+      const __m256d B = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[1] + 4)),
+                                             _mm_loadu_pd(p[3] + 4), 1);  // 4 5 of lanes 1, 3
+      rows[4] = Pack<4>((D)_mm256_unpacklo_pd(A, B));
+      rows[5] = Pack<4>((D)_mm256_unpackhi_pd(A, B));
+    }
+    return;
+  }
+  if constexpr (W == 8 && (N == 4 || N == 6)) {  // two halves of 4, joined lane by lane
+    Pack<4> lo[N], hi[N];
+    gather_records<4>(a, stride, idx, lo);
+    gather_records<4>(a, stride, idx + 4, hi);
+    for (int f = 0; f < N; ++f) rows[f] = join(lo[f], hi[f]);
+    return;
+  }
+#endif
+  for (int f = 0; f < N; ++f)
+    rows[f] = Pack<W>::from_lanes(
+        [&](int l) { return a[static_cast<std::size_t>(idx[l]) * stride + f]; });
 }
 // a[0..W-1] = p (one vector store).
 template <int W>

@@ -61,8 +61,8 @@ bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Sh
   const std::size_t n = t.size();
   auto pass = [&]<bool WithLedger>() {
     return PairPass<W, WithLedger, Dashpots, kPackWidth>{
-        P_.x.data(),     P_.v.data(),      P_.w.data(),          P_.radius.data(),
-        t.i.data(),      t.j.data(),       t.active.data(),      t.flags.data(),
+        inputs_.xr.data(), inputs_.vw.data(), t.i.data(),          t.j.data(),
+        t.active.data(),   t.flags.data(),
         t.params.data(), &t.columns,       cfg_.model,           MinimumImage(box_),
         dt_eval,         cfg_.max_overlap_fraction,               t.stale.data(),
         stream_rows,     static_cast<std::uint32_t>(particles.begin),
@@ -79,10 +79,8 @@ bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Sh
   }
   if (mirrors.begin < mirrors.end) {  // from the particles' copies (Domains::copy_source)
     auto copies = pass.template operator()<false>();
-    copies.x = copies_.x.data();
-    copies.v = copies_.v.data();
-    copies.w = copies_.w.data();
-    copies.r = copies_.r.data();
+    copies.xr = copies_.xr.data();
+    copies.vw = copies_.vw.data();
     copies.ti = t.copy_i.data();
     copies.tj = t.copy_j.data();
     copies.pi = t.i.data();

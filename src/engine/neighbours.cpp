@@ -15,6 +15,7 @@ namespace granlab::engine {
 
 void Simulation::rebuild_neighbours(bool allow_sort, bool sort_now) {
   const std::vector<ContactRecord> wall_history = wall_contacts_.records(P_.id);
+  inputs_fresh_ = false;  // the particles may be reordered
   const bool sort = cfg_.sort_every > 0 && P_.size() > 1 &&
                     (sort_now || (allow_sort && builds_ % cfg_.sort_every == 0));
   std::vector<std::uint32_t> new_index;  // particle at old index o → its index now (if sorted)

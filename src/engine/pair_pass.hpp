@@ -19,6 +19,7 @@
 #include "core/box.hpp"
 #include "core/pack.hpp"
 #include "engine/contact_table.hpp"
+#include "engine/pair_inputs.hpp"
 
 namespace granlab::engine {
 
@@ -88,10 +89,10 @@ inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 template <int W, bool Ledger, bool Dashpots, int B = W>
 struct PairPass {
   static_assert(W == B || W == 2 * B, "a pack spans one block of the table or two");
-  // The particles' positions [m], velocities [m/s], spins [rad/s] and radii [m], which the
-  // entries' ti, tj index: the particle arrays, or (mirrors) their copies.
-  const Vec3 *x, *v, *w;
-  const double* r;
+  // The particles' positions and radii, velocities and spins (pair_inputs.hpp), which the
+  // entries' ti, tj index: one per particle, or (mirrors) per copy slot.
+  const PositionRadius* xr;
+  const VelocitySpin* vw;
   const std::uint32_t *ti, *tj;
   std::uint8_t *active, *flags;
   contact::ContactParams* params;
@@ -112,16 +113,19 @@ struct PairPass {
 
   // --- gap test ---
   Gap<double> gap(std::size_t k) const {
-    const std::uint32_t i = ti[k], j = tj[k];
-    const Vec3 d = image(x[i] - x[j]);
-    const double reach = r[i] + r[j];
+    const PositionRadius &a = xr[ti[k]], &b = xr[tj[k]];
+    const Vec3 d = image(a.x - b.x);
+    const double reach = a.r + b.r;
     const double dist2 = norm2(d);  // the cheap test first, no sqrt
-    return {d, dist2, dist2 < reach * reach, r[i], r[j]};
+    return {d, dist2, dist2 < reach * reach, a.r, b.r};
   }
   // Candidates k .. k+W-1, with the same operations lane by lane.
   Gap<Pack<W>> gaps(std::size_t k) const {
-    const VecPack<W> d = image(gather<W>(x, ti + k) - gather<W>(x, tj + k));
-    const Pack<W> ri = gather<W>(r, ti + k), rj = gather<W>(r, tj + k);
+    Pack<W> a[PositionRadius::count], b[PositionRadius::count];
+    gather_records<W>(xr->values(), PositionRadius::count, ti + k, a);
+    gather_records<W>(xr->values(), PositionRadius::count, tj + k, b);
+    const VecPack<W> d = image(VecPack<W>{a[0], a[1], a[2]} - VecPack<W>{b[0], b[1], b[2]});
+    const Pack<W> ri = a[3], rj = b[3];
     const Pack<W> reach = ri + rj;
     const Pack<W> dist2 = norm2(d);
     return {d, dist2, dist2 < reach * reach, ri, rj};
@@ -139,7 +143,7 @@ struct PairPass {
       columns->state.set(k, {});
       columns->out[k] = {};  // zero while not active (pack keeps it so)
     } else {
-      params[k] = contact::sphere_sphere_params(model, r[ti[k]], r[tj[k]]);
+      params[k] = contact::sphere_sphere_params(model, xr[ti[k]].r, xr[tj[k]].r);
       columns->state.set(k, {});
       active[k] = 1;
     }
@@ -156,18 +160,16 @@ struct PairPass {
   }
   // Start fetching what the law will read of the partners j of candidates k .. k+W-1.
   void prefetch(std::size_t k) const {
-    for (int l = 0; l < W; ++l) {
-      __builtin_prefetch(&v[tj[k + l]]);
-      __builtin_prefetch(&w[tj[k + l]]);
+    for (int l = 0; l < W; ++l) {  // a record spans one line or two
+      const double* const first = vw[tj[k + l]].values();
+      __builtin_prefetch(first);
+      __builtin_prefetch(first + VelocitySpin::count - 1);
     }
   }
   // Start fetching what the gap test will read of the partners j of candidates k .. k+W-1
   // (at 40k spheres a tenth of the step is spent waiting for them without it).
   void prefetch_gap(std::size_t k) const {
-    for (int l = 0; l < W; ++l) {
-      __builtin_prefetch(&x[tj[k + l]]);
-      __builtin_prefetch(&r[tj[k + l]]);
-    }
+    for (int l = 0; l < W; ++l) __builtin_prefetch(&xr[tj[k + l]]);  // one line
   }
   // Start fetching the table's blocks of candidates k .. k+W-1: the history, read once, and
   // the outputs, about to be stored. Only when the table is too large to stay
@@ -186,15 +188,16 @@ struct PairPass {
   // Returns whether its overlap exceeds the blow-up limit.
   bool one(std::size_t k, const Vec3& d, double dist2, contact::Dissipation& dissipated) const {
     const std::uint32_t i = ti[k], j = tj[k];
+    const double ri = xr[i].r, rj = xr[j].r;
     const contact::ContactMotion m =
-        contact::sphere_sphere_motion_touching(d, dist2, v[i], w[i], r[i], v[j], w[j], r[j], dt);
+        contact::sphere_sphere_motion_touching(d, dist2, vw[i].v, vw[i].w, ri, vw[j].v, vw[j].w, rj, dt);
     contact::ContactState s = columns->state.get(k);
     const contact::ContactResult res = contact::evaluate_as<Ledger, Dashpots>(params[k], s, m);
     columns->state.set(k, s);
     columns->out[k] = PairForces({res.force_i, res.torque_i, res.torque_j});
     flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
     if constexpr (Ledger) dissipated += res.dissipated;
-    return m.u_n > max_overlap_fraction * std::min(r[i], r[j]);
+    return m.u_n > max_overlap_fraction * std::min(ri, rj);
   }
   // The W candidates k .. k+W-1 (k a multiple of W; one or two blocks of the columns) on one pack,
   // their gaps g: the law runs on every lane and keeps the results of the touching ones. The
@@ -204,11 +207,13 @@ struct PairPass {
   // blow-up limit.
   bool pack(std::size_t k, const Gap<Pack<W>>& g, contact::Dissipation& dissipated) const {
     const Mask<W> on = g.touching;
-    const std::uint32_t *i = ti + k, *j = tj + k;
     const Pack<W> ri = g.r_i, rj = g.r_j;
+    Pack<W> a[VelocitySpin::count], b[VelocitySpin::count];
+    gather_records<W>(vw->values(), VelocitySpin::count, ti + k, a);
+    gather_records<W>(vw->values(), VelocitySpin::count, tj + k, b);
     const auto m = contact::sphere_sphere_motion_touching<Pack<W>>(
-        g.d, g.dist2, gather<W>(v, i), gather<W>(w, i), ri, gather<W>(v, j), gather<W>(w, j), rj,
-        Pack<W>(dt));
+        g.d, g.dist2, VecPack<W>{a[0], a[1], a[2]}, VecPack<W>{a[3], a[4], a[5]}, ri,
+        VecPack<W>{b[0], b[1], b[2]}, VecPack<W>{b[3], b[4], b[5]}, rj, Pack<W>(dt));
     contact::BasicContactState<Pack<W>> s = columns->state.template load<W>(k);
     // the springs from the radii, as when the contacts formed (params[k])
     contact::BasicContactParams<Pack<W>> p = contact::sphere_sphere_springs(model, ri, rj);

@@ -28,6 +28,7 @@
 #include "core/box.hpp"
 #include "engine/config.hpp"
 #include "engine/contact_table.hpp"
+#include "engine/pair_inputs.hpp"
 #include "engine/contact_view.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/particles.hpp"
@@ -277,14 +278,15 @@ class Simulation {
   ThreadSplit domain_split_{0.5};
   int domain_team_ = 1;    // the team whose busy times domain_split_ is summing
   int domain_steps_ = 0;   // steps summed since its last update
+  // What the pair pass reads of the particles, in its records (pair_inputs.hpp): written by
+  // the first half-kick after its drift (inputs_fresh_), else taken from the particle arrays
+  // when the contacts are evaluated.
+  PairInputs inputs_;
+  bool inputs_fresh_ = false;  // inputs_ holds the particle arrays' values
   // The copies of the particles that the mirrors read (Domains::copy_source; not part of the
   // state): written by each particle's thread after its drift, and whole at every arrangement.
-  struct ParticleCopies {
-    std::vector<Vec3> x, v, w;  // [m], [m/s], [rad/s]
-    std::vector<double> r;      // [m]
-  };
-  ParticleCopies copies_;
-  void copy_particles(std::span<const std::uint32_t> slots);  // from the particle arrays
+  PairInputs copies_;
+  void copy_particles(std::span<const std::uint32_t> slots);  // from inputs_
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)

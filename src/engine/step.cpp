@@ -10,6 +10,7 @@
 #include <cmath>
 #include <thread>
 #include <type_traits>
+#include <utility>
 
 #include "core/pack.hpp"
 #include "engine/simulation.hpp"
@@ -89,6 +90,9 @@ void Simulation::integrate_first_half(const AffineMap map) {
   const double* im = P_.inv_mass.data();
   const double* iI = P_.inv_inertia.data();
   const double* r = P_.radius.data();
+  inputs_.resize(n);
+  PositionRadius* const xr = inputs_.xr.data();
+  VelocitySpin* const vw = inputs_.vw.data();
   const std::vector<Vec3>& reference = tracker_.reference();  // positions at the last build
   const Vec3* x_build = reference.data();
   const bool track = reference.size() == n;
@@ -110,6 +114,15 @@ void Simulation::integrate_first_half(const AffineMap map) {
     put_vecs<S>(x + i, xi);
     put_vecs<S>(v + i, vi);
     put_vecs<S>(w + i, wi);
+    if constexpr (std::is_same_v<S, double>) {  // the pair pass's records of them
+      xr[i] = {xi, r[i]};
+      vw[i] = {vi, wi};
+    } else {
+      const S position_radius[] = {xi.x, xi.y, xi.z, values_at<S>(r + i)};
+      const S velocity_spin[] = {vi.x, vi.y, vi.z, wi.x, wi.y, wi.z};
+      store_records<S::width>(xr[i].values(), position_radius);
+      store_records<S::width>(vw[i].values(), velocity_spin);
+    }
     if (track) {
       const S d2 = norm2(image(xi - vecs_at<S>(x_build + i)));
       for (int l = 0; l < Lanes<S>::width; ++l) moved2 = std::max(moved2, lane(d2, l));
@@ -142,6 +155,7 @@ void Simulation::integrate_first_half(const AffineMap map) {
   if (d.threads > 1 && copied != d.threads) copy_particles(d.export_slot);
   if (any) check_blow_up_particles();  // finds the worst particle and throws
   moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
+  inputs_fresh_ = true;
 }
 
 // The contact force and moment on particle p, in the fixed order that makes results
@@ -330,22 +344,17 @@ void Simulation::arrange_domains(const int team) {
   if (team > 1 && d.threads == team && cut == d.particle_block) return;  // no block moved
   pairs_.arrange(team, cut);
   const std::size_t slots = d.copy_source.size();
-  copies_.x.resize(slots);
-  copies_.v.resize(slots);
-  copies_.w.resize(slots);
-  copies_.r.resize(slots);
-  for (std::size_t s = 0; s < slots; ++s) copies_.r[s] = P_.radius[d.copy_source[s]];
+  copies_.resize(slots);
   copy_particles(d.export_slot);
 }
 
-// The copies' slots `slots` from the particle arrays (Domains::copy_source).
+// The copies' slots `slots` from the pair pass's records of the particles (Domains::copy_source).
 void Simulation::copy_particles(const std::span<const std::uint32_t> slots) {
   const std::uint32_t* const source = pairs_.domains().copy_source.data();
   for (const std::uint32_t s : slots) {
     const std::uint32_t p = source[s];
-    copies_.x[s] = P_.x[p];
-    copies_.v[s] = P_.v[p];
-    copies_.w[s] = P_.w[p];
+    copies_.xr[s] = inputs_.xr[p];
+    copies_.vw[s] = inputs_.vw[p];
   }
 }
 
@@ -386,6 +395,10 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   // Worth sharing among threads (core/parallel.hpp)?
   const bool parallel = npairs >= parallel_min_items() || np >= parallel_min_items();
   const int team = parallel ? std::max(1, omp_get_max_threads()) : 1;
+  // The pair pass's records of the particles: the first half-kick's, unless something moved
+  // or reordered the particles since (a neighbour rebuild) or there was no first half (the
+  // evaluation of a new configuration).
+  if (!std::exchange(inputs_fresh_, false)) inputs_.assign(P_.x, P_.radius, P_.v, P_.w);
   arrange_domains(team);
   const Domains& d = pairs_.domains();
   std::atomic<int> walls_done{0}, pairs_done{0};

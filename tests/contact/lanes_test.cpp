@@ -8,6 +8,7 @@
 #include <bit>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "contact/law.hpp"
 #include "contact/pack.hpp"
@@ -122,6 +123,31 @@ TEST(Pack, LanesStoreAsConsecutiveRecords) {
   expect_records_in_place<4, 3>();
   expect_records_in_place<8, 4>();
   expect_records_in_place<4, 8>();
+}
+
+// gather_records: the first N values of W records of any stride at any indices, lane by lane.
+template <int W, int N>
+void expect_records_gathered(std::size_t stride) {
+  constexpr std::size_t records = 11;
+  std::vector<double> a(records * stride);
+  for (std::size_t e = 0; e < a.size(); ++e) a[e] = 0.5 + static_cast<double>(e);
+  std::uint32_t idx[W];
+  for (int l = 0; l < W; ++l) idx[l] = static_cast<std::uint32_t>((7 * l + 3) % records);
+  Pack<W> rows[N];
+  gather_records<W>(a.data(), stride, idx, rows);
+  for (int f = 0; f < N; ++f)
+    for (int l = 0; l < W; ++l)
+      EXPECT_TRUE(same_bits(rows[f][l], a[idx[l] * stride + static_cast<std::size_t>(f)]))
+          << "W " << W << " N " << N << " stride " << stride << " value " << f << " lane " << l;
+}
+TEST(Pack, RecordsGatherAsLanes) {
+  expect_records_gathered<4, 4>(4);
+  expect_records_gathered<8, 4>(4);
+  expect_records_gathered<4, 6>(6);
+  expect_records_gathered<8, 6>(6);
+  expect_records_gathered<4, 4>(6);
+  expect_records_gathered<4, 3>(5);
+  expect_records_gathered<8, 2>(3);
 }
 
 TEST(Pack, TheBuildsWidthIsOneOfTheTestedOnes) {

@@ -29,6 +29,7 @@ using testing::same_bytes;
 struct Cloud {
   std::vector<Vec3> x, v, w;
   std::vector<double> r;
+  PairInputs inputs;  // the pair pass's records of x, r, v, w (taken again after each move)
   std::vector<std::uint32_t> ti, tj;
   Box box{{0, 0, 0}, {1.2e-3, 1.2e-3, 1.2e-3}, {true, true, true}};
   contact::ModelParams model;
@@ -67,19 +68,21 @@ struct Cloud {
           tj.push_back(j);
         }
       }
+    inputs.assign(x, r, v, w);
   }
   // Random motion: the particles drift, so contacts open, close and slide.
   void move(std::mt19937_64& g, double dt) {
     testing::jiggle(x, v, w, g, dt);
     for (Vec3& p : x)
       for (int a = 0; a < 3; ++a) p[a] = box.wrap(a, p[a]);
+    inputs.assign(x, r, v, w);
   }
   // Packs of W lanes over the table's blocks of B.
   template <bool Ledger, bool Dashpots, int W, int B = W>
   PairPass<W, Ledger, Dashpots, B> pass(Table<B>& t, double dt) const {
-    return {x.data(),        v.data(),   w.data(),      r.data(), ti.data(),         tj.data(),
-            t.active.data(), t.flags.data(), t.params.data(), &t.columns, model,
-            MinimumImage(box), dt,       0.05};
+    return {inputs.xr.data(), inputs.vw.data(), ti.data(),       tj.data(),
+            t.active.data(),  t.flags.data(),   t.params.data(), &t.columns,
+            model,            MinimumImage(box), dt,             0.05};
   }
 };
 
