@@ -78,7 +78,8 @@ struct PairForces {
   Vec3 torque_j;  // moment about j's centre [N m]
   static constexpr int count = 9;  // doubles
   PairForces() = default;
-  explicit PairForces(const ContactForces& f) : torque_i(f.torque_i), force_i(f.force_i), torque_j(f.torque_j) {}
+  explicit PairForces(const ContactForces& f)
+      : torque_i(f.torque_i), force_i(f.force_i), torque_j(f.torque_j) {}
   ContactForces forces() const { return {force_i, torque_i, torque_j}; }
   // The moment about the centre of the pair's i (as_j = 0) or j (as_j = 1), without a branch.
   const Vec3& torque_on(std::uint32_t as_j) const { return (&torque_i)[2 * as_j]; }

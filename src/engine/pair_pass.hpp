@@ -189,8 +189,8 @@ struct PairPass {
   bool one(std::size_t k, const Vec3& d, double dist2, contact::Dissipation& dissipated) const {
     const std::uint32_t i = ti[k], j = tj[k];
     const double ri = xr[i].r, rj = xr[j].r;
-    const contact::ContactMotion m =
-        contact::sphere_sphere_motion_touching(d, dist2, vw[i].v, vw[i].w, ri, vw[j].v, vw[j].w, rj, dt);
+    const contact::ContactMotion m = contact::sphere_sphere_motion_touching(
+        d, dist2, vw[i].v, vw[i].w, ri, vw[j].v, vw[j].w, rj, dt);
     contact::ContactState s = columns->state.get(k);
     const contact::ContactResult res = contact::evaluate_as<Ledger, Dashpots>(params[k], s, m);
     columns->state.set(k, s);

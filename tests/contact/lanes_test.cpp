@@ -105,7 +105,8 @@ template <int W, int N>
 void expect_records_in_place() {
   constexpr int size = W * N + 2;
   Pack<W> rows[N];
-  for (int f = 0; f < N; ++f) rows[f] = Pack<W>::from_lanes([&](int l) { return 100.0 * l + f + 0.5; });
+  for (int f = 0; f < N; ++f)
+    rows[f] = Pack<W>::from_lanes([&](int l) { return 100.0 * l + f + 0.5; });
   for (int o = 0; o < 2; ++o) {  // at two alignments
     double a[size];
     for (double& x : a) x = -1.0;
