@@ -289,14 +289,15 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
   constexpr std::size_t W = kPackWidth;
   static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
   std::size_t p = begin;
-  if constexpr (W > 1) {
-    Pack<W> dissipated(0.0), gravity(0.0);
-    for (; p + W <= end; p += W) finish.template operator()<Pack<W>>(p, dissipated, gravity);
-    for (int l = 0; l < static_cast<int>(W); ++l) {
+  auto packs = [&]<int P>() {  // (a template: a build without packs, W = 1, has no Pack<1>)
+    Pack<P> dissipated(0.0), gravity(0.0);
+    for (; p + P <= end; p += P) finish.template operator()<Pack<P>>(p, dissipated, gravity);
+    for (int l = 0; l < P; ++l) {
       sum.dissipated += lane(dissipated, l);
       sum.gravity += lane(gravity, l);
     }
-  }
+  };
+  if constexpr (W > 1) packs.template operator()<static_cast<int>(W)>();
   for (; p < end; ++p) finish.template operator()<double>(p, sum.dissipated, sum.gravity);
   if constexpr (Ledger) damping_work_[b] = sum;
 }
