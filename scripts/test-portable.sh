@@ -9,23 +9,7 @@
 #   the step at any thread count) — built and run, which .ci/run does after the main suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ci=0
-if [ "${1:-}" = "--ci" ]; then ci=1; shift; fi
-bash scripts/install-deps.sh
-jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build-portable -DCMAKE_BUILD_TYPE=Release -DGRANLAB_NATIVE=OFF \
-  -DGRANLAB_TEST_PROGRAM=$([ "$ci" -eq 1 ] && echo OFF || echo ON) \
-  > build-portable.configure.log 2>&1 || { cat build-portable.configure.log; exit 1; }
-ci_modules=(core contact engine)
-if [ "$ci" -eq 1 ]; then
-  cmake --build build-portable -j"$jobs" --target "${ci_modules[@]/#/test_}"
-else
-  cmake --build build-portable -j"$jobs"
-fi
-cd build-portable
-if [ "$ci" -eq 1 ]; then
-  labels=$(IFS='|'; echo "^(${ci_modules[*]})\$")
-  ctest --output-on-failure -j"$jobs" --timeout 900 -L "$labels" "$@"
-else
-  ctest --output-on-failure -j"$jobs" --timeout 900 "$@"
-fi
+source scripts/suite-config.sh
+suite_start "$@"
+suite_configure build-portable -DCMAKE_BUILD_TYPE=Release -DGRANLAB_NATIVE=OFF
+suite_run build-portable '' core contact engine

@@ -13,28 +13,14 @@
 #   without the engine's long determinism tests and the figure scripts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ci=0
-if [ "${1:-}" = "--ci" ]; then ci=1; shift; fi
-bash scripts/install-deps.sh
-jobs=$(nproc 2>/dev/null || echo 2)
+source scripts/suite-config.sh
+suite_start "$@"
 flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags -Wno-maybe-uninitialized" \
-  -DGRANLAB_WERROR=OFF -DGRANLAB_TEST_PROGRAM=$([ "$ci" -eq 1 ] && echo OFF || echo ON) \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > build-asan.configure.log 2>&1 || {
-  cat build-asan.configure.log; exit 1; }
-ci_modules=(core contact io neighbour walls integration engine lab fuzz)
-ci_slow='^(Determinism|RunFigures)\.'   # minutes under ASan / the python figure scripts
-if [ "$ci" -eq 1 ]; then
-  cmake --build build-asan -j"$jobs" --target "${ci_modules[@]/#/test_}"
-else
-  cmake --build build-asan -j"$jobs"
-fi
-cd build-asan
+suite_configure build-asan -DCMAKE_BUILD_TYPE=None \
+  -DCMAKE_CXX_FLAGS="$flags -Wno-maybe-uninitialized" -DGRANLAB_WERROR=OFF \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-if [ "$ci" -eq 1 ]; then
-  labels=$(IFS='|'; echo "^(${ci_modules[*]})\$")
-  ctest --output-on-failure -j"$jobs" --timeout 900 -L "$labels" -E "$ci_slow" "$@"
-else
-  ctest --output-on-failure -j"$jobs" --timeout 900 "$@"
-fi
+# --ci: without the tests that take minutes under ASan and the python figure scripts
+suite_run build-asan '^(Determinism|RunFigures)\.' core contact io neighbour walls integration \
+  engine lab fuzz
