@@ -11,7 +11,6 @@
 
 #include "core/lanes.hpp"
 #include "core/pack.hpp"
-#include "core/vec3.hpp"
 
 namespace granlab::engine {
 
@@ -97,13 +96,6 @@ class LaneColumns {
   }
   double& value(std::size_t k, int f) { return blocks_[k / W].v[f * W + k % W]; }
   double value(std::size_t k, int f) const { return blocks_[k / W].v[f * W + k % W]; }
-  // Where value f of entry k is (to prefetch it).
-  const double* address(std::size_t k, int f) const { return blocks_[k / W].v + f * W + k % W; }
-  // Values f, f + 1, f + 2 of entry k as a vector.
-  Vec3 vec(std::size_t k, int f) const {
-    const double* b = blocks_[k / W].v + k % W;
-    return {b[f * W], b[(f + 1) * W], b[(f + 2) * W]};
-  }
 
  private:
   double* row(std::size_t k, int f) { return blocks_[k / W].v + f * W; }
