@@ -12,7 +12,7 @@
 // more than its lanes one at a time. A build of 8 lanes (one AVX-512 register) throughout is
 // made on request only: on the AVX-512 machines measured it was slower than 4 with large
 // tables (docs/benchmark.md); kWidePackWidth (below) lets the pair pass run 8 lanes over
-// blocks of 4 where that pays.
+// blocks of 4.
 
 #include <cmath>
 #include <cstddef>
@@ -40,8 +40,8 @@ inline constexpr int kPackWidth = 1;
 static_assert(kPackWidth == 1 || kPackWidth == 4 || kPackWidth == 8, "pack width: 1, 4 or 8");
 // The widest pack the pair pass may run over tables of kPackWidth-wide blocks: two blocks of 4
 // at once (8 lanes, one register) where the CPU has AVX-512, else kPackWidth (and always with
-// the CMake option GRANLAB_WIDE_PACKS=OFF, for a CPU whose 512-bit work is slow). The engine
-// uses it for tables small enough to stay in the cache (engine/forces.cpp).
+// the CMake option GRANLAB_WIDE_PACKS=OFF, for a CPU whose 512-bit work is slow). The engine's
+// pair pass runs on it (engine/forces.cpp).
 #if defined(__AVX512F__) && !defined(GRANLAB_NO_WIDE_PACKS)
 inline constexpr int kWidePackWidth = kPackWidth == 4 ? 8 : kPackWidth;
 #else

@@ -21,13 +21,13 @@ namespace granlab::engine {
 
 // The pair pass over one thread's share of the table: its blocks of candidates
 // (kReductionBlock pairs each), then its mirrors (PairTable::arrange); it marks the opened and
-// closed contacts' particles of its domain `particles` (PairPass::stale). On packs of kPackWidth
-// lanes, one block of the table each; or, where the build has wider packs (kWidePackWidth: 8
-// lanes with AVX-512) and the table stays in the cache from one step to the next, on packs of
-// two blocks. The same bits either way (each lane has those of the one-contact law). Measured
-// on the project's machines (docs/benchmark.md): the wide packs are 3–5 % faster with the 10k
-// packing and the lab sample, and 8 lanes 6–13 % slower with 40k, whose table streams from
-// memory. The law's variant (ledger, dashpots) is chosen here, once per share.
+// closed contacts' particles of its domain `particles` (PairPass::stale). On packs of
+// kWidePackWidth lanes: 8 over two blocks of the table with AVX-512, else kPackWidth, one block
+// each. The same bits either way (each lane has those of the one-contact law). Measured on the
+// project's machines (docs/benchmark.md): the packs of 8 are 3–5 % faster than those of 4 with
+// the 10k packing and the lab sample, and 5 % (1 thread) and 9 % (2 threads) faster with 40k,
+// whose table streams from memory, with its rows fetched ahead (PairPass::prefetch_rows). The
+// law's variant (ledger, dashpots) is chosen here, once per share.
 bool Simulation::pair_share(const Share blocks, const Share mirrors, const Share particles,
                             const double dt_eval) {
   const bool dashpots = cfg_.model.c_n > 0.0 || cfg_.model.c_s > 0.0;
@@ -41,11 +41,8 @@ template <bool Ledger, bool Dashpots>
 bool Simulation::pair_share_as(const Share blocks, const Share mirrors, const Share particles,
                                const double dt_eval) {
   const bool streamed = pairs_.size() * pairs_.columns.bytes_per_entry() > kStreamedColumnsBytes;
-  if constexpr (kWidePackWidth != kPackWidth)
-    if (!streamed)
-      return pair_share_on<kWidePackWidth, Ledger, Dashpots>(blocks, mirrors, particles, dt_eval,
-                                                             false);
-  return pair_share_on<kPackWidth, Ledger, Dashpots>(blocks, mirrors, particles, dt_eval, streamed);
+  return pair_share_on<kWidePackWidth, Ledger, Dashpots>(blocks, mirrors, particles, dt_eval,
+                                                         streamed);
 }
 
 // The pair pass on packs of W lanes; stream_rows: the table's rows are fetched ahead
