@@ -99,6 +99,8 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   act_mid.assign(np, 0);
   act_end.assign(np, 0);
   stale.assign(np, 1);
+  gap_at_build.assign(n, -1.0);
+  reach.assign((n + kReductionBlock - 1) / kReductionBlock, 0);
 
   if (history.before) {
     // Every contact of the table before, to the candidate of the same two particles: a lookup

@@ -198,6 +198,17 @@ class PairTable {
   // arrange() those that read a mirror before or after).
   std::vector<std::uint32_t> act, act_mid, act_end;
   std::vector<std::uint8_t> stale;
+  // Per candidate: its surface gap at the neighbour build less 1e-9 of the radii's sum (a
+  // margin far above the rounding) [m], or −1 where the pair overlapped then. In each block
+  // of kReductionBlock candidates the overlapping ones come first, then the others by
+  // increasing gap (Simulation::rebuild_tables): the pair pass evaluates a block only up to
+  // the gaps that the particles' displacements since the build can have closed
+  // (Simulation::pair_share_on).
+  std::vector<double> gap_at_build;
+  // Per block of kReductionBlock candidates: the end of the entries that the pair pass has
+  // evaluated since the build, or of those active at the build; past it every entry is
+  // inactive (zero history and outputs), so that leaving it out changes nothing.
+  std::vector<std::uint32_t> reach;
   void refresh_touching(std::size_t p);
 
   // Arranges the table for a team of `threads` (1: no domains): thread t's domain is the

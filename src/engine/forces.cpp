@@ -46,7 +46,10 @@ bool Simulation::pair_share_as(const Share blocks, const Share mirrors, const Sh
 }
 
 // The pair pass on packs of W lanes; stream_rows: the table's rows are fetched ahead
-// (PairPass::prefetch_rows). With the ledger, each block's dissipation is summed as its
+// (PairPass::prefetch_rows). In each block of candidates it stops where their gaps at the
+// neighbour build exceed what the particles can have closed since (gap_closed_: a candidate
+// whose gap then was g > 2 d, d the largest displacement since, is apart now, since the
+// distance of two centres changes by at most the sum of their displacements). With the ledger, each block's dissipation is summed as its
 // contacts are evaluated, in index order (pair_range), into its slot of the block sums
 // (contacts_and_forces sized them): the same bits at any thread count. The mirrors run
 // without it: their primaries' dissipation is the ledger's. Returns whether an overlap
@@ -68,8 +71,20 @@ bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Sh
   contact::Dissipation* const sums = pair_dissipation_blocks_.data();
   bool over = false;
   const auto candidates = pass.template operator()<Ledger>();
+  const double* const gap0 = t.gap_at_build.data();
+  const double closed = gap_closed_;
   for (std::size_t b = blocks.begin; b < blocks.end; ++b) {
-    const std::size_t begin = b * kReductionBlock, end = std::min(n, begin + kReductionBlock);
+    const std::size_t begin = b * kReductionBlock, all = std::min(n, begin + kReductionBlock);
+    // The candidates that may touch: the block's overlapping ones at the build, then those
+    // whose gap then was at most `closed` (rounded up to whole packs), and all that were
+    // evaluated since the build (they may be touching: reach). The others are apart, as they
+    // were, and inactive: evaluated they would give what they hold, zero.
+    const std::size_t near = static_cast<std::size_t>(
+        std::partition_point(gap0 + begin, gap0 + all, [&](double g) { return g <= closed; }) -
+        gap0);
+    const std::size_t end = std::min(
+        all, std::max<std::size_t>(t.reach[b], begin + (near - begin + W - 1) / W * W));
+    t.reach[b] = static_cast<std::uint32_t>(end);
     contact::Dissipation sum{};
     over = pair_range(candidates, begin, end, sum) || over;
     if constexpr (Ledger) sums[b] = sum;

@@ -3,6 +3,10 @@
 // candidate of the same two particles.
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "core/parallel.hpp"
 
@@ -40,22 +44,45 @@ void Simulation::rebuild_tables(const BuildFrame& at, const PairHistory& pair_hi
                                 const std::vector<ContactRecord>& wall_history) {
   auto pairs = neighbour::find_pairs(at.x, P_.radius, at.box, skin_);
   // In each block of the table (kReductionBlock pairs of the (a, b) order, the unit the pair
-  // pass shares among threads), the pairs that overlap now first, then the rest, each part in
-  // (a, b) order: the contacts of the coming steps are then consecutive, whole packs of them
-  // (pair_pass.hpp), the rest, mostly apart, costs only its gap test, and the blocks stay
-  // alike in work and in space.
+  // pass shares among threads), the pairs that overlap now first, in (a, b) order, then the
+  // rest by increasing gap: the contacts of the coming steps are consecutive, whole packs of
+  // them (pair_pass.hpp), and the pair pass leaves out the end of the rest, whose gaps are
+  // wider than the particles can have closed since (Simulation::pair_share_on). The blocks
+  // stay alike in work and in space.
   const auto overlapping = [&](const neighbour::Pair& p) {
     const double reach = P_.radius[p.a] + P_.radius[p.b];
     return norm2(at.box.minimum_image(at.x[p.a] - at.x[p.b])) < reach * reach;
   };
+  // The surface gap [m], less a margin far above its rounding (PairTable::gap_at_build).
+  const auto gap_of = [&](const neighbour::Pair& p) {
+    const double reach = P_.radius[p.a] + P_.radius[p.b];
+    return std::sqrt(norm2(at.box.minimum_image(at.x[p.a] - at.x[p.b]))) -
+           reach * (1.0 + 1e-9);
+  };
   const std::size_t blocks = (pairs.size() + kReductionBlock - 1) / kReductionBlock;
+  std::vector<double> gaps(pairs.size(), -1.0);
 #pragma omp parallel for schedule(static) if (pairs.size() >= parallel_min_items())
   for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t end = std::min(pairs.size(), (b + 1) * kReductionBlock);
-    std::stable_partition(pairs.begin() + static_cast<std::ptrdiff_t>(b * kReductionBlock),
-                          pairs.begin() + static_cast<std::ptrdiff_t>(end), overlapping);
+    const std::size_t begin = b * kReductionBlock;
+    const std::size_t end = std::min(pairs.size(), begin + kReductionBlock);
+    const auto first = pairs.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto last = pairs.begin() + static_cast<std::ptrdiff_t>(end);
+    const auto apart =
+        static_cast<std::size_t>(std::stable_partition(first, last, overlapping) - pairs.begin());
+    std::vector<std::pair<double, neighbour::Pair>> rest;  // (gap, pair)
+    rest.reserve(end - apart);
+    for (std::size_t k = apart; k < end; ++k) rest.emplace_back(gap_of(pairs[k]), pairs[k]);
+    std::stable_sort(rest.begin(), rest.end(),
+                     [](const auto& l, const auto& r) { return l.first < r.first; });
+    for (std::size_t q = 0; q < rest.size(); ++q)
+      std::tie(gaps[apart + q], pairs[apart + q]) = rest[q];
   }
   pairs_.rebuild(pairs, P_.id, pair_history);
+  pairs_.gap_at_build = std::move(gaps);
+  // A contact carried over (active) may lie among the rest, if it opened since it was last
+  // evaluated: the pair pass evaluates it at least once (PairTable::reach).
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs_.active[k]) pairs_.reach[k / kReductionBlock] = static_cast<std::uint32_t>(k + 1);
 
   std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates;
   for (std::size_t i = 0; i < P_.size(); ++i) {

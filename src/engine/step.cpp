@@ -8,6 +8,7 @@
 #include <bit>
 #include <cstdint>
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -399,7 +400,21 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   // The pair pass's records of the particles: the first half-kick's, unless something moved
   // or reordered the particles since (a neighbour rebuild) or there was no first half (the
   // evaluation of a new configuration).
-  if (!std::exchange(inputs_fresh_, false)) inputs_.assign(P_.x, P_.radius, P_.v, P_.w);
+  const bool fresh = std::exchange(inputs_fresh_, false);
+  if (!fresh) inputs_.assign(P_.x, P_.radius, P_.v, P_.w);
+  // How far a candidate's gap can have closed since the neighbour build: twice the largest
+  // displacement since then (that of the first half-kick's drift when the records are its
+  // own, no rebuild since), in the box of the build (the same periodic lengths: the same
+  // images); unknown, +inf, every candidate is evaluated (pair_share_on).
+  bool same_box = true;
+  for (int a = 0; a < 3; ++a)
+    same_box = same_box && box_.periodic[a] == box_at_build_.periodic[a] &&
+               (!box_.periodic[a] || box_.length(a) == box_at_build_.length(a));
+  const double moved = fresh ? moved_since_build_
+                       : tracker_.reference().size() == np ? tracker_.max_displacement(P_.x, box_)
+                                                           : -1.0;
+  gap_closed_ = same_box && moved >= 0.0 ? 2.0 * moved * (1.0 + 1e-9)
+                                         : std::numeric_limits<double>::infinity();
   arrange_domains(team);
   const Domains& d = pairs_.domains();
   std::atomic<int> walls_done{0}, pairs_done{0};

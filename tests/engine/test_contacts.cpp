@@ -38,26 +38,32 @@ std::set<std::pair<ParticleId, ParticleId>> brute_contacts(const Simulation& sim
   return out;
 }
 
+// At every step, with the default skin and with a skin four times as wide (more candidates,
+// most of which the pair pass skips while their gap at the build exceeds what the particles
+// can have closed since, Simulation::pair_share_on), the contacts are exactly the
+// overlapping pairs.
 TEST(Contacts, DetectionEqualsBruteForceDuringARun) {
-  for (const std::array<bool, 3> per : {std::array<bool, 3>{false, false, false},
-                                        std::array<bool, 3>{true, true, true}}) {
-    testing::Lattice L;
-    L.nx = L.ny = L.nz = 6;
-    L.spacing = 2.0e-4;
-    L.speed = 2e-4;
-    auto [ps, box] = testing::make_lattice(L, per);
-    SimulationConfig cfg = testing::lab_config();
-    cfg.local_damping = 0.0;
-    Simulation sim(std::move(ps), box, cfg);
-    for (int k = 0; k < 6; ++k) {
-      sim.step(60);
-      const auto fast = engine_contacts(sim);
-      EXPECT_GT(fast.size(), 100u);
-      EXPECT_EQ(fast, brute_contacts(sim));
-      EXPECT_EQ(fast.size(), sim.contact_count());
+  for (const double skin : {0.0, 8e-5})
+    for (const std::array<bool, 3> per : {std::array<bool, 3>{false, false, false},
+                                          std::array<bool, 3>{true, true, true}}) {
+      testing::Lattice L;
+      L.nx = L.ny = L.nz = 6;
+      L.spacing = 2.0e-4;
+      L.speed = 2e-4;
+      auto [ps, box] = testing::make_lattice(L, per);
+      SimulationConfig cfg = testing::lab_config();
+      cfg.local_damping = 0.0;
+      cfg.skin = skin;
+      Simulation sim(std::move(ps), box, cfg);
+      for (int k = 0; k < 360; ++k) {
+        sim.step(1);
+        const auto fast = engine_contacts(sim);
+        ASSERT_EQ(fast, brute_contacts(sim)) << "skin " << skin << ", step " << k + 1;
+        EXPECT_EQ(fast.size(), sim.contact_count());
+      }
+      EXPECT_GT(engine_contacts(sim).size(), 100u);
+      EXPECT_GT(sim.neighbour_builds(), 1);
     }
-    EXPECT_GT(sim.neighbour_builds(), 1);
-  }
 }
 
 // The per-particle sums read only the touching pairs (PairTable::act), kept up to date as
