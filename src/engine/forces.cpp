@@ -49,11 +49,11 @@ bool Simulation::pair_share_as(const Share blocks, const Share mirrors, const Sh
 // (PairPass::prefetch_rows). In each block of candidates it stops where their gaps at the
 // neighbour build exceed what the particles can have closed since (gap_closed_: a candidate
 // whose gap then was g > 2 d, d the largest displacement since, is apart now, since the
-// distance of two centres changes by at most the sum of their displacements). With the ledger, each block's dissipation is summed as its
-// contacts are evaluated, in index order (pair_range), into its slot of the block sums
-// (contacts_and_forces sized them): the same bits at any thread count. The mirrors run
-// without it: their primaries' dissipation is the ledger's. Returns whether an overlap
-// exceeded the blow-up limit.
+// distance of two centres changes by at most the sum of their displacements). With the
+// ledger, each block's dissipation is summed as its contacts are evaluated, in index order
+// (pair_range), into its slot of the block sums (contacts_and_forces sized them): the same
+// bits at any thread count. The mirrors run without it: their primaries' dissipation is the
+// ledger's. Returns whether an overlap exceeded the blow-up limit.
 template <int W, bool Ledger, bool Dashpots>
 bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Share particles,
                                const double dt_eval, const bool stream_rows) {
