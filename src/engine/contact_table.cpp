@@ -120,6 +120,10 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
     for (std::size_t k = 0; k < n; ++k) keys[k] = {ids[i[k]], ids[j[k]]};
     adopt_history(*this, keys, history.records);
   }
+  // A contact carried over may lie past the pairs that overlap now, if it opened since it was
+  // last evaluated: the pair pass evaluates it at least once.
+  for (std::size_t k = 0; k < n; ++k)
+    if (active[k]) reach[k / kReductionBlock] = static_cast<std::uint32_t>(k + 1);
 }
 
 std::size_t PairTable::find(std::uint32_t a, std::uint32_t b,

@@ -49,40 +49,29 @@ void Simulation::rebuild_tables(const BuildFrame& at, const PairHistory& pair_hi
   // them (pair_pass.hpp), and the pair pass leaves out the end of the rest, whose gaps are
   // wider than the particles can have closed since (Simulation::pair_share_on). The blocks
   // stay alike in work and in space.
-  const auto overlapping = [&](const neighbour::Pair& p) {
+  // Each pair's key (PairTable::gap_at_build): −1 where it overlaps (the pair pass's test), else
+  // its surface gap [m] less a margin far above the rounding (≥ −1e-9 of the radii: after −1).
+  const auto key_of = [&](const neighbour::Pair& p) {
     const double reach = P_.radius[p.a] + P_.radius[p.b];
-    return norm2(at.box.minimum_image(at.x[p.a] - at.x[p.b])) < reach * reach;
-  };
-  // The surface gap [m], less a margin far above its rounding (PairTable::gap_at_build).
-  const auto gap_of = [&](const neighbour::Pair& p) {
-    const double reach = P_.radius[p.a] + P_.radius[p.b];
-    return std::sqrt(norm2(at.box.minimum_image(at.x[p.a] - at.x[p.b]))) -
-           reach * (1.0 + 1e-9);
+    const double dist2 = norm2(at.box.minimum_image(at.x[p.a] - at.x[p.b]));
+    return dist2 < reach * reach ? -1.0 : std::sqrt(dist2) - reach * (1.0 + 1e-9);
   };
   const std::size_t blocks = (pairs.size() + kReductionBlock - 1) / kReductionBlock;
-  std::vector<double> gaps(pairs.size(), -1.0);
+  std::vector<double> gaps(pairs.size());
 #pragma omp parallel for schedule(static) if (pairs.size() >= parallel_min_items())
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t begin = b * kReductionBlock;
     const std::size_t end = std::min(pairs.size(), begin + kReductionBlock);
-    const auto first = pairs.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto last = pairs.begin() + static_cast<std::ptrdiff_t>(end);
-    const auto apart =
-        static_cast<std::size_t>(std::stable_partition(first, last, overlapping) - pairs.begin());
-    std::vector<std::pair<double, neighbour::Pair>> rest;  // (gap, pair)
-    rest.reserve(end - apart);
-    for (std::size_t k = apart; k < end; ++k) rest.emplace_back(gap_of(pairs[k]), pairs[k]);
-    std::stable_sort(rest.begin(), rest.end(),
+    std::vector<std::pair<double, neighbour::Pair>> keyed;  // (key, pair), by key, stably
+    keyed.reserve(end - begin);
+    for (std::size_t k = begin; k < end; ++k) keyed.emplace_back(key_of(pairs[k]), pairs[k]);
+    std::stable_sort(keyed.begin(), keyed.end(),
                      [](const auto& l, const auto& r) { return l.first < r.first; });
-    for (std::size_t q = 0; q < rest.size(); ++q)
-      std::tie(gaps[apart + q], pairs[apart + q]) = rest[q];
+    for (std::size_t q = 0; q < keyed.size(); ++q)
+      std::tie(gaps[begin + q], pairs[begin + q]) = keyed[q];
   }
   pairs_.rebuild(pairs, P_.id, pair_history);
   pairs_.gap_at_build = std::move(gaps);
-  // A contact carried over (active) may lie among the rest, if it opened since it was last
-  // evaluated: the pair pass evaluates it at least once (PairTable::reach).
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    if (pairs_.active[k]) pairs_.reach[k / kReductionBlock] = static_cast<std::uint32_t>(k + 1);
 
   std::vector<std::pair<std::uint32_t, std::uint8_t>> candidates;
   for (std::size_t i = 0; i < P_.size(); ++i) {

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -273,7 +274,7 @@ class Simulation {
   // This evaluation's bound on how much a candidate's gap can have closed since the neighbour
   // build, 2 × the largest displacement since then [m]: a candidate whose gap at the build
   // exceeds it is apart (contacts_and_forces; +inf when not known).
-  double gap_closed_ = 0.0;
+  double gap_closed_ = std::numeric_limits<double>::infinity();
   contact::Dissipation wall_dissipation_;  // the wall contacts' this step (sum_wall_contacts)
   // The threads' domains (not part of the state: any split gives the same bits): their
   // boundaries in particle blocks, moved towards equal busy times every kDomainPeriod steps
