@@ -5,6 +5,7 @@
 // loop in granlab is thread-count independent.
 
 #include <cstddef>
+#include <cstdint>
 
 namespace granlab {
 
@@ -20,6 +21,19 @@ inline void spin_pause() {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
 #endif
+}
+
+// Starts taking the cache lines of [p, p + bytes) for writing (a prefetch for write: PREFETCHW
+// where the CPU has it). Where another core has read those lines since they were last written
+// here (the pair pass's records and copies that other threads read, docs/engine.md "Threads"),
+// each store would otherwise wait for its line to be invalidated there, one after the other;
+// fetched ahead, many are under way at once. Changes no result.
+inline void prefetch_for_write(const void* p, std::size_t bytes) {
+  if (bytes == 0) return;
+  const char* const a = static_cast<const char*>(p);
+  constexpr std::size_t kLine = 64;  // bytes
+  const std::size_t skew = reinterpret_cast<std::uintptr_t>(a) % kLine;
+  for (std::size_t o = 0; o < bytes + skew; o += kLine) __builtin_prefetch(a - skew + o, 1);
 }
 
 }  // namespace granlab

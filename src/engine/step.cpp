@@ -134,6 +134,13 @@ void Simulation::integrate_first_half(const AffineMap map) {
   // copies of them that other threads' mirrors read (Domains::copy_source). A team without
   // domains leaves the copies to one thread afterwards.
   constexpr std::size_t W = kPackWidth;
+  // The records of particles [a, b), fetched for writing kWriteAhead particles ahead: those
+  // that another thread's pair pass read are on that core (prefetch_for_write).
+  constexpr std::size_t kWriteAhead = 32;
+  auto prefetch_records = [&](std::size_t a, std::size_t b) {
+    prefetch_for_write(xr + a, (b - a) * sizeof(PositionRadius));
+    prefetch_for_write(vw + a, (b - a) * sizeof(VelocitySpin));
+  };
   const Domains& d = pairs_.domains();
   int any = 0, copied = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]
@@ -144,8 +151,10 @@ void Simulation::integrate_first_half(const AffineMap map) {
     const Share mine = particle_share(threads, me);
     std::size_t i = mine.begin;
     if constexpr (W > 1)
-      for (; i + W <= mine.end; i += W)
+      for (; i + W <= mine.end; i += W) {
+        prefetch_records(std::min(i + kWriteAhead, mine.end), std::min(i + kWriteAhead + W, mine.end));
         any |= advance.template operator()<Pack<W>>(i, moved2) ? 1 : 0;
+      }
     for (; i < mine.end; ++i) any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
     if (d.threads > 1 && threads == d.threads) {
       const std::span<const std::uint32_t> slots(d.export_slot);
@@ -324,7 +333,7 @@ Share Simulation::particle_share(const int threads, const int me) const {
 // (they change the table, not the domains), and start again when the team changes. An
 // arrangement costs a pass over the table and a copy of the mirrored entries, so it is made
 // only when the team changed, after a neighbour rebuild (a new table has none) or when a
-// boundary moved by a whole block.
+// boundary is a whole block or more from where it is.
 void Simulation::arrange_domains(const int team) {
   const std::size_t blocks = (P_.size() + kParticleBlock - 1) / kParticleBlock;
   const Domains& d = pairs_.domains();
@@ -343,7 +352,10 @@ void Simulation::arrange_domains(const int team) {
   if (!due) return;
   std::vector<std::size_t> cut(team + 1, blocks);
   for (int t = 0; t < team; ++t) cut[t] = domain_split_.share(blocks, team, t).begin;
-  if (team > 1 && d.threads == team && cut == d.particle_block) return;  // no block moved
+  // Kept unless a boundary is a whole block off (ThreadSplit::moved_from).
+  if (team > 1 && d.threads == team &&
+      (cut == d.particle_block || !domain_split_.moved_from(d.particle_block, blocks)))
+    return;
   pairs_.arrange(team, cut);
   const std::size_t slots = d.copy_source.size();
   copies_.resize(slots);
@@ -353,7 +365,14 @@ void Simulation::arrange_domains(const int team) {
 // The copies' slots `slots` from the pair pass's records of the particles (Domains::copy_source).
 void Simulation::copy_particles(const std::span<const std::uint32_t> slots) {
   const std::uint32_t* const source = pairs_.domains().copy_source.data();
-  for (const std::uint32_t s : slots) {
+  constexpr std::size_t kWriteAhead = 16;  // slots: another thread read them (prefetch_for_write)
+  for (std::size_t q = 0; q < slots.size(); ++q) {
+    if (q + kWriteAhead < slots.size()) {
+      const std::uint32_t ahead = slots[q + kWriteAhead];
+      prefetch_for_write(&copies_.xr[ahead], sizeof(PositionRadius));
+      prefetch_for_write(&copies_.vw[ahead], sizeof(VelocitySpin));
+    }
+    const std::uint32_t s = slots[q];
     const std::uint32_t p = source[s];
     copies_.xr[s] = inputs_.xr[p];
     copies_.vw[s] = inputs_.vw[p];

@@ -8,7 +8,9 @@
 // time at every step, update after many steps, then share.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace granlab::engine {
@@ -74,6 +76,22 @@ class ThreadSplit {
       const double shift = gain_ * (b - a) / (a + b) * 0.5 * width;
       cut_[t] = std::clamp(cut_[t] + shift, lo, hi);
     }
+  }
+  // Whether a boundary lies a whole block or more from where the blocks are split now:
+  // first[t] is the first block of thread t (first.size() = threads + 1). A new split costs
+  // its pass (the engine's arrangement of its domains); a boundary that lies between two
+  // blocks would otherwise swing from one to the other with the noise of the clock, each
+  // swing for a gain of less than a block.
+  bool moved_from(std::span<const std::size_t> first, std::size_t blocks) const {
+    const int threads = static_cast<int>(first.size()) - 1;
+    if (threads <= 1) return false;
+    const bool learned = static_cast<int>(cut_.size()) == threads - 1;
+    for (int t = 1; t < threads; ++t) {
+      const double f = learned ? cut_[t - 1] : static_cast<double>(t) / threads;
+      const double at = f * static_cast<double>(blocks);
+      if (std::abs(at - static_cast<double>(first[t])) >= 1.0) return true;
+    }
+    return false;
   }
   // The boundaries as fractions of the blocks (for tests and reports).
   const std::vector<double>& cuts() const { return cut_; }

@@ -131,5 +131,29 @@ TEST(ThreadSplit, KeepsItsBoundariesWhenAThreadDidNotReportOrOneThreadRanAndRese
   for (const Share& x : sh) EXPECT_EQ(x.end - x.begin, 25u);
 }
 
+// A split is moved only when a boundary is a whole block or more from where it is: one that
+// lies between two blocks does not swing from one to the other.
+TEST(ThreadSplit, CallsASplitMovedOnlyWhenABoundaryIsAWholeBlockOff) {
+  ThreadSplit s;
+  s.prepare(2);  // equal shares: the boundary at 0.5 of 40 blocks, block 20
+  const std::vector<std::size_t> at20{0, 20, 40}, at19{0, 19, 40}, at21{0, 21, 40};
+  EXPECT_FALSE(s.moved_from(at20, 40));
+  EXPECT_TRUE(s.moved_from(at19, 40));
+  EXPECT_TRUE(s.moved_from(at21, 40));
+  EXPECT_FALSE(s.moved_from(std::vector<std::size_t>{0, 40}, 40));  // one thread: nothing to move
+  // thread 1 busier by 2 %: the boundary moves by 0.5 · 0.01 · 0.5 = 0.0025 of the blocks per
+  // update, 0.1 block; after 6 updates it lies at 20.6 blocks, where rounding alone would take
+  // block 20 to thread 0 and then swing back with the noise
+  auto slower1 = [](std::size_t, int t) { return t == 1 ? 1.02e-6 : 1e-6; };
+  ThreadSplit g(0.5);
+  for (int pass = 0; pass < 6; ++pass) run_pass(g, 40, 2, slower1);
+  const double at = g.cuts()[0] * 40.0;
+  EXPECT_GT(at, 20.5);
+  EXPECT_LT(at, 20.7);
+  EXPECT_FALSE(g.moved_from(at20, 40));
+  EXPECT_EQ(g.share(40, 2, 0).end, 21u);  // (what rounding gives)
+  EXPECT_TRUE(g.moved_from(at19, 40));
+}
+
 }  // namespace
 }  // namespace granlab::engine
