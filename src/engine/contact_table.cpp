@@ -52,8 +52,6 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   domains_ = {};
   i.resize(n);
   j.resize(n);
-  copy_i.assign(n, 0);
-  copy_j.assign(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
     std::uint32_t a = pairs[k].a, b = pairs[k].b;
     if (ids[a] > ids[b]) std::swap(a, b);  // i is the lower id: physics independent of order
@@ -170,8 +168,6 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
   // The mirrors of an earlier arrangement go; the candidates keep their entries.
   i.resize(n);
   j.resize(n);
-  copy_i.resize(n);
-  copy_j.resize(n);
   active.resize(n);
   flags.resize(n);
   params.resize(n);
@@ -208,15 +204,12 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
     for (std::size_t b = d.pair_block[t]; b < d.pair_block[t + 1]; ++b) owner_of_block[b] = t;
   // Each thread's mirrors: the pairs another thread evaluates with a particle in its domain,
   // in table order, the touching ones first (whole packs of them, as in the candidates'
-  // blocks). A particle read by a thread other than its own waits.
+  // blocks).
   std::vector<std::vector<std::uint32_t>> mirrored(threads);
-  d.waits.assign(particle_blocks, 0);
   for (std::size_t k = 0; k < n; ++k) {
     const int owner = owner_of_block[k / kReductionBlock], di = domain(i[k]), dj = domain(j[k]);
     if (di != owner) mirrored[di].push_back(static_cast<std::uint32_t>(k));
     if (dj != owner && dj != di) mirrored[dj].push_back(static_cast<std::uint32_t>(k));
-    if (owner != di) d.waits[i[k] / kParticleBlock] = 1;  // read by the owner's pair blocks
-    if (owner != dj) d.waits[j[k] / kParticleBlock] = 1;
   }
   // Each thread's mirrors start on a multiple of kMirrorAlign: whole packs of any width.
   constexpr std::size_t kMirrorAlign = 64;
@@ -234,47 +227,15 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
   // Entries between two threads' mirrors are never evaluated: inactive, particles 0 and 0.
   i.resize(end, 0);
   j.resize(end, 0);
-  copy_i.resize(end, 0);
-  copy_j.resize(end, 0);
   active.resize(end, 0);
   flags.resize(end, 0);
   params.resize(end, {});
   columns.resize(end);
-  // The copies of the particles of each thread's mirrors, in index order, and who writes them.
-  d.copies.assign(threads + 1, 0);
-  d.copy_source.clear();
-  for (int t = 0; t < threads; ++t) {
-    std::vector<std::uint32_t> particles;
-    for (const std::uint32_t k : mirrored[t]) {
-      particles.push_back(i[k]);
-      particles.push_back(j[k]);
-    }
-    std::sort(particles.begin(), particles.end());
-    particles.erase(std::unique(particles.begin(), particles.end()), particles.end());
-    d.copy_source.insert(d.copy_source.end(), particles.begin(), particles.end());
-    d.copies[t + 1] = d.copy_source.size();
-  }
-  auto slot = [&](int t, std::uint32_t p) {
-    const auto first = d.copy_source.begin() + static_cast<std::ptrdiff_t>(d.copies[t]);
-    const auto last = d.copy_source.begin() + static_cast<std::ptrdiff_t>(d.copies[t + 1]);
-    return static_cast<std::uint32_t>(std::lower_bound(first, last, p) - d.copy_source.begin());
-  };
-  std::vector<std::vector<std::uint32_t>> exported(threads);
-  for (std::size_t s = 0; s < d.copy_source.size(); ++s)
-    exported[domain(d.copy_source[s])].push_back(static_cast<std::uint32_t>(s));
-  d.exports.assign(threads + 1, 0);
-  d.export_slot.clear();
-  for (int u = 0; u < threads; ++u) {
-    d.export_slot.insert(d.export_slot.end(), exported[u].begin(), exported[u].end());
-    d.exports[u + 1] = d.export_slot.size();
-  }
   for (int t = 0; t < threads; ++t)
     for (std::size_t q = 0; q < mirrored[t].size(); ++q) {
       const std::uint32_t k = mirrored[t][q];
       const std::size_t m = d.mirror[t] + q;
       copy_entry(m, k);
-      copy_i[m] = slot(t, i[k]);
-      copy_j[m] = slot(t, j[k]);
       for (const std::uint32_t p : {i[k], j[k]}) {  // the endpoints in t's domain read m
         if (domain(p) != t) continue;
         stale[p] = 1;

@@ -132,19 +132,6 @@ struct Domains {
   std::vector<std::size_t> pair_block;
   // Thread t's mirrors: the entries [mirror[t], mirror_end[t]) past the candidates.
   std::vector<std::size_t> mirror, mirror_end;
-  // The mirrors read their particles' positions, velocities, spins and radii from copies, not
-  // from the particle arrays: slot s holds particle copy_source[s]; thread t's mirrors use the
-  // slots [copies[t], copies[t + 1]). The thread of a particle's domain writes its slots after
-  // its drift (Simulation::integrate_first_half), so that no thread's mirrors read the cache
-  // lines that another thread writes. export_slot[exports[u] .. exports[u + 1]): the slots of
-  // the particles of thread u's domain.
-  std::vector<std::uint32_t> copy_source;
-  std::vector<std::size_t> copies;
-  std::vector<std::size_t> exports;
-  std::vector<std::uint32_t> export_slot;
-  // Per particle block: some particle of it is read from the particle arrays by another
-  // thread's pair blocks, so its kick waits until every thread has evaluated its pairs.
-  std::vector<std::uint8_t> waits;
 };
 
 // Sphere–sphere contacts. Pair k joins particles i[k] and j[k] (indices) with id[i] < id[j];
@@ -166,9 +153,6 @@ class PairTable {
 
   // Per entry (candidates, then mirrors):
   std::vector<std::uint32_t> i, j;             // particle indices
-  // Per mirror: the slots of its particles' copies (Domains::copy_source); unused for the
-  // candidates.
-  std::vector<std::uint32_t> copy_i, copy_j;
   std::vector<std::uint8_t> active;            // touching at the last evaluation
   std::vector<std::uint8_t> flags;             // ContactFlag bits of the last evaluation
   // Valid while active: sphere_sphere_params of the model and the two radii, the springs of
@@ -218,11 +202,10 @@ class PairTable {
   // particle in another thread's domain gets a mirror there: a copy of the entry (particles,
   // parameters, history, outputs) past the candidates, which that thread evaluates at every
   // step from the same inputs, so that it holds the same bits, and which its particle's sums
-  // read (`read`). So no thread reads outputs that another wrote in the same step. The
-  // mirrors read their particles from copies (Domains::copy_source); what else crosses
-  // between the threads is the positions, velocities and spins that the pair blocks of one
-  // thread read of particles of another (those of the `waits` blocks). Mirrors take no part
-  // in the ledger (their primaries do) and are not among the candidates (size(), records()).
+  // read (`read`). So no thread reads outputs that another wrote in the same step. What
+  // crosses between the threads is the pair pass's records of the particles (pair_inputs.hpp),
+  // which the first half-kick writes before any pair pass reads them. Mirrors take no part in
+  // the ledger (their primaries do) and are not among the candidates (size(), records()).
   void arrange(int threads, std::span<const std::size_t> cut);
   const Domains& domains() const { return domains_; }
 

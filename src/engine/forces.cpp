@@ -89,16 +89,9 @@ bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Sh
     over = pair_range(candidates, begin, end, sum) || over;
     if constexpr (Ledger) sums[b] = sum;
   }
-  if (mirrors.begin < mirrors.end) {  // from the particles' copies (Domains::copy_source)
-    auto copies = pass.template operator()<false>();
-    copies.xr = copies_.xr.data();
-    copies.vw = copies_.vw.data();
-    copies.ti = t.copy_i.data();
-    copies.tj = t.copy_j.data();
-    copies.pi = t.i.data();
-    copies.pj = t.j.data();
+  if (mirrors.begin < mirrors.end) {  // (their primaries' dissipation is the ledger's)
     contact::Dissipation none{};  // (not computed)
-    over = pair_range(copies, mirrors.begin, mirrors.end, none) || over;
+    over = pair_range(pass.template operator()<false>(), mirrors.begin, mirrors.end, none) || over;
   }
   return over;
 }

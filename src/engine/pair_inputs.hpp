@@ -32,7 +32,7 @@ static_assert(sizeof(PositionRadius) == 4 * sizeof(double) &&
                   sizeof(VelocitySpin) == 6 * sizeof(double),
               "the records are their doubles in a row");
 
-// One record pair per particle (or per copy slot of the mirrors, Domains::copy_source).
+// One record pair per particle.
 struct PairInputs {
   std::vector<PositionRadius> xr;
   std::vector<VelocitySpin> vw;

@@ -90,7 +90,7 @@ template <int W, bool Ledger, bool Dashpots, int B = W>
 struct PairPass {
   static_assert(W == B || W == 2 * B, "a pack spans one block of the table or two");
   // The particles' positions and radii, velocities and spins (pair_inputs.hpp), which the
-  // entries' ti, tj index: one per particle, or (mirrors) per copy slot.
+  // entries' particle indices ti, tj index.
   const PositionRadius* xr;
   const VelocitySpin* vw;
   const std::uint32_t *ti, *tj;
@@ -108,8 +108,6 @@ struct PairPass {
   std::uint8_t* stale = nullptr;
   bool stream_rows = false;       // prefetch the table's rows ahead (prefetch_rows)
   std::uint32_t own_begin = 0, own_end = UINT32_MAX;
-  // The entries' particle indices where ti, tj index copies (mirrors; null: ti, tj).
-  const std::uint32_t *pi = nullptr, *pj = nullptr;
 
   // --- gap test ---
   Gap<double> gap(std::size_t k) const {
@@ -135,7 +133,7 @@ struct PairPass {
   void track(std::size_t k, bool touching) const {
     if (touching == static_cast<bool>(active[k])) return;
     if (stale)
-      for (const std::uint32_t p : {pi ? pi[k] : ti[k], pj ? pj[k] : tj[k]})
+      for (const std::uint32_t p : {ti[k], tj[k]})
         if (p >= own_begin && p < own_end) stale[p] = 1;
     if (!touching) {
       active[k] = 0;

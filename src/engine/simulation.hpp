@@ -169,12 +169,8 @@ class Simulation {
     bool damped;  // the local damping's terms are computed (else they are all +0)
     bool kick;    // the second half kick
   };
-  // The parts of a block's force phase: the contact sums (they read only the outputs of the
-  // entries its thread evaluates), the rest (local damping, the ledger's terms and the kick,
-  // which writes the velocities another thread's pairs may read), or both.
-  enum class ForcePart { sums, rest, all };
-  void force_block(std::size_t b, ForceMode mode, ForcePart part = ForcePart::all);
-  template <bool Damped, bool Ledger> void force_block_as(std::size_t b, bool kick, ForcePart part);
+  void force_block(std::size_t b, ForceMode mode);
+  template <bool Damped, bool Ledger> void force_block_as(std::size_t b, bool kick);
   void book_keeping();  // step.cpp: boundary work, wall response stiffness, ledger dissipation
   void relax_fire();  // fire.cpp
 
@@ -288,10 +284,6 @@ class Simulation {
   // when the contacts are evaluated.
   PairInputs inputs_;
   bool inputs_fresh_ = false;  // inputs_ holds the particle arrays' values
-  // The copies of the particles that the mirrors read (Domains::copy_source; not part of the
-  // state): written by each particle's thread after its drift, and whole at every arrangement.
-  PairInputs copies_;
-  void copy_particles(std::span<const std::uint32_t> slots);  // from inputs_
   FireState fire_;
   int affine_axis_ = -1;
   std::shared_ptr<ThreadGovernor> governor_;  // not part of the state (not saved)

@@ -130,9 +130,7 @@ void Simulation::integrate_first_half(const AffineMap map) {
     }
     return bad;
   };
-  // Each thread its domain's particles (particle_share), the packs and then the rest; then the
-  // copies of them that other threads' mirrors read (Domains::copy_source). A team without
-  // domains leaves the copies to one thread afterwards.
+  // Each thread its domain's particles (particle_share), the packs and then the rest.
   constexpr std::size_t W = kPackWidth;
   // The records of particles [a, b), fetched for writing kWriteAhead particles ahead: those
   // that another thread's pair pass read are on that core (prefetch_for_write).
@@ -141,11 +139,9 @@ void Simulation::integrate_first_half(const AffineMap map) {
     prefetch_for_write(xr + a, (b - a) * sizeof(PositionRadius));
     prefetch_for_write(vw + a, (b - a) * sizeof(VelocitySpin));
   };
-  const Domains& d = pairs_.domains();
-  int any = 0, copied = 0;
+  int any = 0;
   double moved2 = 0.0;  // max |x − x_build|² [m²]
-#pragma omp parallel reduction(| : any) reduction(+ : copied) reduction(max : moved2) \
-    if (n >= parallel_min_items())
+#pragma omp parallel reduction(| : any) reduction(max : moved2) if (n >= parallel_min_items())
   {
     const int threads = omp_get_num_threads(), me = omp_get_thread_num();
     const Share mine = particle_share(threads, me);
@@ -156,13 +152,7 @@ void Simulation::integrate_first_half(const AffineMap map) {
         any |= advance.template operator()<Pack<W>>(i, moved2) ? 1 : 0;
       }
     for (; i < mine.end; ++i) any |= advance.template operator()<double>(i, moved2) ? 1 : 0;
-    if (d.threads > 1 && threads == d.threads) {
-      const std::span<const std::uint32_t> slots(d.export_slot);
-      copy_particles(slots.subspan(d.exports[me], d.exports[me + 1] - d.exports[me]));
-      ++copied;
-    }
   }
-  if (d.threads > 1 && copied != d.threads) copy_particles(d.export_slot);
   if (any) check_blow_up_particles();  // finds the worst particle and throws
   moved_since_build_ = track ? std::sqrt(moved2) : -1.0;
   inputs_fresh_ = true;
@@ -223,19 +213,17 @@ inline constexpr std::size_t kPrefetchAhead = 8;  // particles
 // its packs, the lanes' sums then in lane order, then the remainder (the same bits at any
 // thread count). Without local damping (α = 0) the damping terms are exact zeros: once
 // the arrays hold only zeros they are neither computed, stored nor added (F + (±0) = F: the
-// same bits, F never being −0). `part`: the sums only, the rest only (once the sums are
-// taken), or both.
-void Simulation::force_block(const std::size_t b, const ForceMode mode, const ForcePart part) {
+// same bits, F never being −0).
+void Simulation::force_block(const std::size_t b, const ForceMode mode) {
   if (cfg_.ledger)
-    mode.damped ? force_block_as<true, true>(b, mode.kick, part)
-                : force_block_as<false, true>(b, mode.kick, part);
+    mode.damped ? force_block_as<true, true>(b, mode.kick) : force_block_as<false, true>(b, mode.kick);
   else
-    mode.damped ? force_block_as<true, false>(b, mode.kick, part)
-                : force_block_as<false, false>(b, mode.kick, part);
+    mode.damped ? force_block_as<true, false>(b, mode.kick)
+                : force_block_as<false, false>(b, mode.kick);
 }
 
 template <bool Damped, bool Ledger>
-void Simulation::force_block_as(const std::size_t b, const bool kick, const ForcePart part) {
+void Simulation::force_block_as(const std::size_t b, const bool kick) {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
   const double alpha = cfg_.local_damping, h = 0.5 * cfg_.dt, dt = cfg_.dt;
@@ -286,15 +274,13 @@ void Simulation::force_block_as(const std::size_t b, const bool kick, const Forc
   };
   DampingWork sum;
   const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
-  if (part != ForcePart::rest)
-    for (std::size_t p = begin; p < end; ++p) {
-      if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
-      Vec3 f, m;
-      sum_contact_forces(p, f, m);
-      force_out[p] = f + g * mass[p];
-      torque_out[p] = m;
-    }
-  if (part == ForcePart::sums) return;
+  for (std::size_t p = begin; p < end; ++p) {
+    if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
+    Vec3 f, m;
+    sum_contact_forces(p, f, m);
+    force_out[p] = f + g * mass[p];
+    torque_out[p] = m;
+  }
   // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
   constexpr std::size_t W = kPackWidth;
   static_assert(kParticleBlock % W == 0, "blocks of whole packs (but the last)");
@@ -357,26 +343,6 @@ void Simulation::arrange_domains(const int team) {
       (cut == d.particle_block || !domain_split_.moved_from(d.particle_block, blocks)))
     return;
   pairs_.arrange(team, cut);
-  const std::size_t slots = d.copy_source.size();
-  copies_.resize(slots);
-  copy_particles(d.export_slot);
-}
-
-// The copies' slots `slots` from the pair pass's records of the particles (Domains::copy_source).
-void Simulation::copy_particles(const std::span<const std::uint32_t> slots) {
-  const std::uint32_t* const source = pairs_.domains().copy_source.data();
-  constexpr std::size_t kWriteAhead = 16;  // slots: another thread read them (prefetch_for_write)
-  for (std::size_t q = 0; q < slots.size(); ++q) {
-    if (q + kWriteAhead < slots.size()) {
-      const std::uint32_t ahead = slots[q + kWriteAhead];
-      prefetch_for_write(&copies_.xr[ahead], sizeof(PositionRadius));
-      prefetch_for_write(&copies_.vw[ahead], sizeof(VelocitySpin));
-    }
-    const std::uint32_t s = slots[q];
-    const std::uint32_t p = source[s];
-    copies_.xr[s] = inputs_.xr[p];
-    copies_.vw[s] = inputs_.vw[p];
-  }
 }
 
 namespace {
@@ -397,13 +363,10 @@ double since(const double t0) { return omp_get_wtime() - t0; }
 // every particle (force_block), in one parallel region. With more than one thread each thread
 // takes its domain (PairTable::arrange): the wall contacts of its particles, its blocks of the
 // pair table and its mirrors, then its particles' sums and kicks. A thread's sums read only
-// outputs it wrote itself; but a block of particles whose positions or velocities another
-// thread's pair pass reads (Domains::waits) is kicked only once every thread has evaluated its
-// pairs. So each thread first takes the sums of all its blocks and the kicks of those that do
-// not wait, then, when every thread has evaluated its pairs, the other kicks: the threads wait
-// for each other only where their domains meet, and only for the kicks. The first thread also
-// takes the walls' sums (sum_wall_contacts), once every thread's wall pass is done, while the
-// others finish their own work. Any arrangement gives the same bits.
+// outputs it wrote itself, and the pair passes read the particles only in their records
+// (inputs_), which no kick writes: so no thread waits for another's pairs. The first thread
+// also takes the walls' sums (sum_wall_contacts), once every thread's wall pass is done, while
+// the others finish their own work. Any arrangement gives the same bits.
 double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   const std::size_t np = P_.size(), npairs = pairs_.size();
   const std::size_t pair_blocks = (npairs + kReductionBlock - 1) / kReductionBlock;
@@ -436,7 +399,7 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
                                          : std::numeric_limits<double>::infinity();
   arrange_domains(team);
   const Domains& d = pairs_.domains();
-  std::atomic<int> walls_done{0}, pairs_done{0};
+  std::atomic<int> walls_done{0};
   double law_s = 0.0;  // the first thread's time in the contact law
   int bad = 0;  // an overlap exceeded the blow-up limit
 #pragma omp parallel num_threads(team) reduction(| : bad) if (team > 1)
@@ -459,22 +422,16 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
     bad |= wall_share(particles, dt_eval) ? 1 : 0;
     walls_done.fetch_add(1, std::memory_order_release);
     bad |= pair_share(blocks, mirrors, particles, dt_eval) ? 1 : 0;
-    pairs_done.fetch_add(1, std::memory_order_release);
     if (me == 0) law_s = since(t0);
-    // The force phase: the sums of every block (they read only this thread's outputs) and
-    // the kicks of the blocks that no other thread reads; then the other kicks.
-    auto waits = [&](std::size_t b) { return arranged && d.waits[b] != 0; };
     for (std::size_t b = particle_blocks_mine.begin; b < particle_blocks_mine.end; ++b)
-      force_block(b, mode, waits(b) ? ForcePart::sums : ForcePart::all);
+      force_block(b, mode);
+    double waited = 0.0;
     if (me == 0) {  // the walls' sums, while the other threads may still be at work
+      const double t1 = omp_get_wtime();
       wait_until(walls_done, threads);
+      waited = since(t1);
       sum_wall_contacts();
     }
-    const double t1 = omp_get_wtime();
-    wait_until(pairs_done, threads);
-    const double waited = since(t1);
-    for (std::size_t b = particle_blocks_mine.begin; b < particle_blocks_mine.end; ++b)
-      if (waits(b)) force_block(b, mode, ForcePart::rest);
     if (arranged) domain_split_.record(threads, me, since(t0) - waited);
   }
   if (d.threads > 1) ++domain_steps_;

@@ -215,9 +215,7 @@ TEST_P(PairTableRebuild, KeepsEveryContactWhenNothingMoved) {
 
 // The domains of a team (PairTable::arrange), checked against their definition pair by pair:
 // every (pair, endpoint) is read from an entry that the endpoint's own thread evaluates — the
-// pair, or a mirror holding the pair's values — no thread has a mirror it does not need, the
-// mirrors read copies of their particles that the particles' own threads write, and a block
-// of particles waits exactly when another thread's pair blocks read one of them.
+// pair, or a mirror holding the pair's values — and no thread has a mirror it does not need.
 void expect_arranged(const PairTable& t, const PairTable& plain, int threads,
                      const std::vector<std::size_t>& cut) {
   const Domains& d = t.domains();
@@ -254,7 +252,6 @@ void expect_arranged(const PairTable& t, const PairTable& plain, int threads,
     }
     EXPECT_GE(d.mirror[u], u == 0 ? n : d.mirror_end[u - 1]);
   }
-  std::vector<std::uint8_t> waits((t.inc_start.size() - 1 + kParticleBlock - 1) / kParticleBlock, 0);
   std::vector<std::size_t> readers(t.i.size(), 0);
   std::size_t mirrored = 0;
   for (std::size_t p = 0; p + 1 < t.inc_start.size(); ++p) {
@@ -275,37 +272,12 @@ void expect_arranged(const PairTable& t, const PairTable& plain, int threads,
         EXPECT_TRUE(same_bits(t.state_of(m), t.state_of(k)));
         EXPECT_TRUE(same_bits(t.out_of(m), t.out_of(k)));
       }
-      // Read from the particle arrays by another thread: by the pair's owner (the mirrors read
-      // copies).
-      if (owner(k) != domain(pp)) waits[p / kParticleBlock] = 1;
     }
   }
-  EXPECT_EQ(d.waits, waits);
   EXPECT_GT(mirrored, 0u);
   for (int u = 0; u < threads; ++u)
     for (std::size_t m = d.mirror[u]; m < d.mirror_end[u]; ++m)
       EXPECT_GE(readers[m], 1u) << "mirror " << m << " that no particle reads";
-  // Each mirror reads its two particles from copies of its thread's, and the thread of each
-  // copied particle's domain writes that copy, once.
-  ASSERT_EQ(d.copies.size(), static_cast<std::size_t>(threads) + 1);
-  ASSERT_EQ(d.copies.back(), d.copy_source.size());
-  for (int u = 0; u < threads; ++u)
-    for (std::size_t m = d.mirror[u]; m < d.mirror_end[u]; ++m)
-      for (const auto& [slot, particle] :
-           {std::pair{t.copy_i[m], t.i[m]}, std::pair{t.copy_j[m], t.j[m]}}) {
-        EXPECT_GE(slot, d.copies[u]) << "mirror " << m;
-        EXPECT_LT(slot, d.copies[u + 1]) << "mirror " << m;
-        EXPECT_EQ(d.copy_source[slot], particle) << "mirror " << m;
-      }
-  std::vector<int> writers(d.copy_source.size(), 0);
-  ASSERT_EQ(d.exports.size(), static_cast<std::size_t>(threads) + 1);
-  for (int u = 0; u < threads; ++u)
-    for (std::size_t e = d.exports[u]; e < d.exports[u + 1]; ++e) {
-      const std::uint32_t slot = d.export_slot[e];
-      ++writers[slot];
-      EXPECT_EQ(domain(d.copy_source[slot]), u) << "slot " << slot;
-    }
-  EXPECT_EQ(writers, std::vector<int>(d.copy_source.size(), 1));
   // The candidates and their records are those of the table without domains.
   for (std::size_t k = 0; k < n; ++k) {
     EXPECT_EQ(t.i[k], plain.i[k]);
