@@ -130,17 +130,27 @@ bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
 // (particle id, wall): independent of threads and particle order. The dissipation is summed
 // in blocks of kReductionBlock entries of that order, each in order, then the blocks in order
 // (as block_sum, reduction.hpp). The sums are kept in locals: the walls' members would carry
-// each of them through memory from one entry to the next.
+// each of them through memory from one entry to the next. In id order the entries lie
+// scattered over the table, and on two threads half of them were written by the other core:
+// they are fetched kSumAhead entries ahead (lab sample at 2 threads: 28 → 24.5 µs a step).
 void Simulation::sum_wall_contacts() {
   std::array<Vec3, walls::kWallCount> force{};
   std::array<double, walls::kWallCount> stiffness{};
   std::array<int, walls::kWallCount> contacts{};
   const WallContactTable& t = wall_contacts_;
   const std::size_t n = t.by_id.size();
+  constexpr std::size_t kSumAhead = 16;  // entries
   contact::Dissipation dissipated{};
   for (std::size_t begin = 0; begin < n; begin += kReductionBlock) {
     contact::Dissipation block{};
     for (std::size_t e = begin; e < std::min(n, begin + kReductionBlock); ++e) {
+      if (e + kSumAhead < n) {
+        const std::uint32_t ahead = t.by_id[e + kSumAhead];
+        __builtin_prefetch(&t.active[ahead]);
+        __builtin_prefetch(&t.out[ahead]);
+        __builtin_prefetch(&t.params[ahead].K_n);
+        if (cfg_.ledger) __builtin_prefetch(&t.dissipation[ahead]);
+      }
       const std::uint32_t k = t.by_id[e];
       if (!t.active[k]) continue;
       const int q = t.wall[k];
