@@ -216,6 +216,19 @@ class PairTable {
   Domains domains_;
 };
 
+// What the walls' sums (Simulation::sum_wall_contacts) read of one wall contact, written by
+// the wall pass: a line or two per contact, where the table's arrays would be four or five.
+// The sums run on the first thread; so on two threads they read no line of the table that
+// the other thread keeps in its cache from one step to the next (their reads of the table's
+// lines made the other thread's wall pass take over twice as long, docs/benchmark.md).
+struct WallSumRow {
+  Vec3 force;                       // on the particle [N]
+  double K_n = 0.0;                 // normal stiffness [N/m]
+  contact::Dissipation dissipated;  // this step's (with the ledger; else zero) [J]
+  std::uint8_t wall = 0;            // wall index 0..5
+  std::uint8_t active = 0;          // touching at the last evaluation
+};
+
 // Sphere–wall contacts, stored by (particle index, wall): the contacts of a range of particles
 // (a thread's domain) are a range of the table. Every sum over them runs in (particle id,
 // wall) order, `by_id`, which does not depend on the particles' order in memory. The normal is
@@ -245,6 +258,9 @@ class WallContactTable {
   // The entries in (particle id, wall) order: the order of the sums over them (the walls'
   // forces, the ledger, the measurements).
   std::vector<std::uint32_t> by_id;
+  // Per entry, the walls' sums' row: whole for the touching entries after each wall pass, the
+  // others inactive.
+  std::vector<WallSumRow> sum_rows;
   // The entries [begin, end) whose particles lie in [p_begin, p_end).
   std::pair<std::size_t, std::size_t> entries_of(std::uint32_t p_begin, std::uint32_t p_end) const;
 };

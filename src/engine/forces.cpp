@@ -112,7 +112,8 @@ bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
       t.p.data(),         t.wall.data(),    t.active.data(),  t.flags.data(),
       t.params.data(),    t.state.data(),   t.out.data(),     t.dissipation.data(),
       cfg_.model,         cfg_.wall_model,  {},               {},
-      {},                 dt_eval,          cfg_.max_overlap_fraction};
+      {},                 dt_eval,          cfg_.max_overlap_fraction,
+      t.sum_rows.data()};
   for (int q = 0; q < walls::kWallCount; ++q) {
     const auto id = static_cast<walls::WallId>(q);
     const int a = walls::axis_of(id);
@@ -126,38 +127,36 @@ bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
 }
 
 // The walls' forces, contact stiffnesses and contact counts, and with the ledger the wall
-// contacts' dissipation of this step (wall_dissipation_), from the wall table's outputs, by
-// (particle id, wall): independent of threads and particle order. The dissipation is summed
-// in blocks of kReductionBlock entries of that order, each in order, then the blocks in order
-// (as block_sum, reduction.hpp). The sums are kept in locals: the walls' members would carry
-// each of them through memory from one entry to the next. In id order the entries lie
-// scattered over the table, and on two threads half of them were written by the other core:
-// they are fetched kSumAhead entries ahead (lab sample at 2 threads: 28 → 24.5 µs a step).
+// contacts' dissipation of this step (wall_dissipation_), from the rows that the wall pass
+// wrote (WallSumRow), by (particle id, wall): independent of threads and particle order. The
+// dissipation is summed in blocks of kReductionBlock entries of that order, each in order,
+// then the blocks in order (as block_sum, reduction.hpp). The sums are kept in locals: the
+// walls' members would carry each of them through memory from one entry to the next. In id
+// order the rows lie scattered over the table, half of them written by the other core on two
+// threads: they are fetched kSumAhead entries ahead.
 void Simulation::sum_wall_contacts() {
   std::array<Vec3, walls::kWallCount> force{};
   std::array<double, walls::kWallCount> stiffness{};
   std::array<int, walls::kWallCount> contacts{};
-  const WallContactTable& t = wall_contacts_;
-  const std::size_t n = t.by_id.size();
+  const WallSumRow* const rows = wall_contacts_.sum_rows.data();
+  const std::vector<std::uint32_t>& by_id = wall_contacts_.by_id;
+  const std::size_t n = by_id.size();
   constexpr std::size_t kSumAhead = 16;  // entries
   contact::Dissipation dissipated{};
   for (std::size_t begin = 0; begin < n; begin += kReductionBlock) {
     contact::Dissipation block{};
     for (std::size_t e = begin; e < std::min(n, begin + kReductionBlock); ++e) {
-      if (e + kSumAhead < n) {
-        const std::uint32_t ahead = t.by_id[e + kSumAhead];
-        __builtin_prefetch(&t.active[ahead]);
-        __builtin_prefetch(&t.out[ahead]);
-        __builtin_prefetch(&t.params[ahead].K_n);
-        if (cfg_.ledger) __builtin_prefetch(&t.dissipation[ahead]);
+      if (e + kSumAhead < n) {  // a row spans one line or two
+        const char* const ahead = reinterpret_cast<const char*>(rows + by_id[e + kSumAhead]);
+        __builtin_prefetch(ahead);
+        __builtin_prefetch(ahead + sizeof(WallSumRow) - 1);
       }
-      const std::uint32_t k = t.by_id[e];
-      if (!t.active[k]) continue;
-      const int q = t.wall[k];
-      force[q] += t.out[k].force_i;
-      stiffness[q] += t.params[k].K_n;
-      ++contacts[q];
-      if (cfg_.ledger) block += t.dissipation[k];
+      const WallSumRow& c = rows[by_id[e]];
+      if (!c.active) continue;
+      force[c.wall] += c.force;
+      stiffness[c.wall] += c.K_n;
+      ++contacts[c.wall];
+      if (cfg_.ledger) block += c.dissipated;
     }
     dissipated += block;
   }

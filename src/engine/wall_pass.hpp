@@ -42,6 +42,17 @@ struct WallPass {
                                       // its inward unit normal, its velocity this step [m/s]
   double dt;                    // [s]
   double max_overlap_fraction;  // of the radius: the blow-up limit
+  // The walls' sums' rows (WallContactTable::sum_rows); none: not kept.
+  WallSumRow* rows = nullptr;
+  // Entry k's row from this evaluation: its force, stiffness and dissipation.
+  void set_row(std::size_t k, const Vec3& force, const contact::Dissipation& dissipated) const {
+    if (!rows) return;
+    WallSumRow& row = rows[k];
+    row.force = force;
+    row.K_n = params[k].K_n;
+    row.dissipated = dissipated;
+    row.active = 1;
+  }
 
   // --- gap test: the distance of the centre from the wall's plane [m] ---
   double gap(std::size_t k) const {
@@ -57,6 +68,7 @@ struct WallPass {
       active[k] = 0;
       flags[k] = 0;
       state[k] = {};
+      if (rows) rows[k].active = 0;
     } else {
       params[k] = contact::sphere_wall_params(model, wall_model, r[p[k]]);
       state[k] = {};
@@ -75,6 +87,7 @@ struct WallPass {
     out[k] = {res.force_i, res.torque_i, {}};
     flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
     if constexpr (Ledger) diss[k] = res.dissipated;
+    set_row(k, res.force_i, Ledger ? res.dissipated : contact::Dissipation{});
     return m.u_n > max_overlap_fraction * r[i];
   }
   // W touching contacts k[0..W-1] at gaps g[0..W-1] (from gap()) on one pack. The law's
@@ -107,7 +120,9 @@ struct WallPass {
       state[k[l]] = contact::state_lane(s, l);
       out[k[l]] = {granlab::lane(res.force_i, l), granlab::lane(res.torque_i, l), {}};
       flags[k[l]] = flags_of(res.sliding[l], res.rolling[l], res.twisting[l]);
-      if constexpr (Ledger) diss[k[l]] = contact::dissipation_lane(res.dissipated, l);
+      contact::Dissipation d{};
+      if constexpr (Ledger) diss[k[l]] = d = contact::dissipation_lane(res.dissipated, l);
+      set_row(k[l], out[k[l]].force_i, d);
     }
     return any_lane(m.u_n > max_overlap_fraction * ri);
   }

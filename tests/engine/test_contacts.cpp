@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include <array>
+
 #include <algorithm>
 #include <cstring>
 #include <iterator>
@@ -116,6 +118,47 @@ TEST(Contacts, ParticleForcesAreTheirContactsSummedInPartnerIdOrder) {
     }
   }
   EXPECT_GT(opened_or_closed, 20u);  // contacts did open and close between the checks
+}
+
+// The walls' forces, contact stiffnesses and counts are their touching contacts' summed in
+// (particle id, wall) order, bit for bit, at every check while contacts open and close (the
+// rows the wall pass writes for the sums, WallSumRow, hold each contact's current values).
+TEST(Contacts, WallForcesAreTheirContactsSummedInIdOrder) {
+  testing::Lattice L;
+  L.nx = L.ny = L.nz = 6;
+  L.spacing = 2.0e-4;
+  L.speed = 2e-4;
+  auto [ps, box] = testing::make_lattice(L);  // walls all round
+  SimulationConfig cfg = testing::lab_config();
+  Simulation sim(std::move(ps), box, cfg);
+  std::size_t seen = 0, changes = 0;
+  std::array<int, walls::kWallCount> last{};
+  for (int k = 0; k < 40; ++k) {
+    sim.step(5);
+    std::array<Vec3, walls::kWallCount> force{};
+    std::array<double, walls::kWallCount> stiffness{};
+    std::array<int, walls::kWallCount> contacts{};
+    sim.for_each_contact([&](const ContactView& c) {  // wall contacts by (particle id, wall)
+      if (!c.is_wall) return;
+      const int q = static_cast<int>(c.wall);
+      force[q] += c.force_i;
+      stiffness[q] += c.params->K_n;
+      ++contacts[q];
+    });
+    for (int q = 0; q < walls::kWallCount; ++q) {
+      const walls::Wall& w = sim.wall(static_cast<WallId>(q));
+      ASSERT_TRUE(std::memcmp(&force[q], &w.force, sizeof(Vec3)) == 0)
+          << "wall " << q << " at step " << sim.step_count();
+      ASSERT_TRUE(std::memcmp(&stiffness[q], &w.contact_stiffness, sizeof(double)) == 0)
+          << "wall " << q << " at step " << sim.step_count();
+      ASSERT_EQ(contacts[q], w.contacts) << "wall " << q << " at step " << sim.step_count();
+      seen += static_cast<std::size_t>(contacts[q]);
+      if (k > 0 && contacts[q] != last[q]) ++changes;
+      last[q] = contacts[q];
+    }
+  }
+  EXPECT_GT(seen, 0u);
+  EXPECT_GT(changes, 0u);  // wall contacts did open or close between the checks
 }
 
 TEST(Contacts, PeriodicImageActsLikeTheSamePairInside) {
