@@ -68,16 +68,22 @@ TEST(Contacts, DetectionEqualsBruteForceDuringARun) {
     }
 }
 
+// 6 × 6 × 6 spheres in a box with walls all round, moving fast enough that contacts between
+// them and with the walls open and close within a few steps.
+testing::Lattice jostling_lattice() {
+  testing::Lattice L;
+  L.nx = L.ny = L.nz = 6;
+  L.spacing = 2.0e-4;
+  L.speed = 2e-4;
+  return L;
+}
+
 // The per-particle sums read only the touching pairs (PairTable::act), kept up to date as
 // contacts open and close: each particle's force must be, bit for bit, the sum of its
 // contacts' forces in increasing partner id (−F_i where it is j, F_i where it is i), then its
 // walls', then gravity — worked out here from the contact list alone.
 TEST(Contacts, ParticleForcesAreTheirContactsSummedInPartnerIdOrder) {
-  testing::Lattice L;
-  L.nx = L.ny = L.nz = 6;
-  L.spacing = 2.0e-4;
-  L.speed = 2e-4;
-  auto [ps, box] = testing::make_lattice(L);  // walls all round
+  auto [ps, box] = testing::make_lattice(jostling_lattice());
   SimulationConfig cfg = testing::lab_config();
   cfg.local_damping = 0.0;
   cfg.gravity = {0.0, 0.0, -1e-5};  // small: it only has to be part of the sum
@@ -124,13 +130,8 @@ TEST(Contacts, ParticleForcesAreTheirContactsSummedInPartnerIdOrder) {
 // (particle id, wall) order, bit for bit, at every check while contacts open and close (the
 // rows the wall pass writes for the sums, WallSumRow, hold each contact's current values).
 TEST(Contacts, WallForcesAreTheirContactsSummedInIdOrder) {
-  testing::Lattice L;
-  L.nx = L.ny = L.nz = 6;
-  L.spacing = 2.0e-4;
-  L.speed = 2e-4;
-  auto [ps, box] = testing::make_lattice(L);  // walls all round
-  SimulationConfig cfg = testing::lab_config();
-  Simulation sim(std::move(ps), box, cfg);
+  auto [ps, box] = testing::make_lattice(jostling_lattice());
+  Simulation sim(std::move(ps), box, testing::lab_config());
   std::size_t seen = 0, changes = 0;
   std::array<int, walls::kWallCount> last{};
   for (int k = 0; k < 40; ++k) {
