@@ -25,7 +25,7 @@ inline void spin_pause() {
 
 // Starts taking the cache lines of [p, p + bytes) for writing (a prefetch for write: PREFETCHW
 // where the CPU has it). Where another core has read those lines since they were last written
-// here (the pair pass's records and copies that other threads read, docs/engine.md "Threads"),
+// here (the pair pass's records that other threads read, docs/engine.md "Threads"),
 // each store would otherwise wait for its line to be invalidated there, one after the other;
 // fetched ahead, many are under way at once. Changes no result.
 inline void prefetch_for_write(const void* p, std::size_t bytes) {
