@@ -285,8 +285,7 @@ void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t
   std::iota(by_id.begin(), by_id.end(), 0u);
   std::sort(by_id.begin(), by_id.end(),
             [&](std::uint32_t x, std::uint32_t y) { return keys[x] < keys[y]; });
-  sum_rows.assign(n, {});  // inactive until a wall pass finds them touching
-  for (std::size_t k = 0; k < n; ++k) sum_rows[k].wall = wall[k];
+  sum_rows.assign(n, {});
 }
 
 std::pair<std::size_t, std::size_t> WallContactTable::entries_of(std::uint32_t p_begin,

@@ -221,13 +221,14 @@ class PairTable {
 // The sums run on the first thread; so on two threads they read no line of the table that
 // the other thread keeps in its cache from one step to the next (their reads of the table's
 // lines made the other thread's wall pass take over twice as long, docs/benchmark.md).
-struct WallSumRow {
+// One cache line: on two threads the wall pass streams it past its caches
+// (store_line_streaming). Whether the contact touches, and its wall, are the table's.
+struct alignas(64) WallSumRow {
   Vec3 force;                       // on the particle [N]
   double K_n = 0.0;                 // normal stiffness [N/m]
   contact::Dissipation dissipated;  // this step's (with the ledger; else zero) [J]
-  std::uint8_t wall = 0;            // wall index 0..5
-  std::uint8_t active = 0;          // touching at the last evaluation
 };
+static_assert(sizeof(WallSumRow) == 64, "a row is one cache line");
 
 // Sphere–wall contacts, stored by (particle index, wall): the contacts of a range of particles
 // (a thread's domain) are a range of the table. Every sum over them runs in (particle id,
@@ -258,8 +259,7 @@ class WallContactTable {
   // The entries in (particle id, wall) order: the order of the sums over them (the walls'
   // forces, the ledger, the measurements).
   std::vector<std::uint32_t> by_id;
-  // Per entry, the walls' sums' row: whole for the touching entries after each wall pass, the
-  // others inactive.
+  // Per entry, the walls' sums' row: whole for the touching entries after each wall pass.
   std::vector<WallSumRow> sum_rows;
   // The entries [begin, end) whose particles lie in [p_begin, p_end).
   std::pair<std::size_t, std::size_t> entries_of(std::uint32_t p_begin, std::uint32_t p_end) const;

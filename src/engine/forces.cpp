@@ -99,13 +99,13 @@ bool Simulation::pair_share_on(const Share blocks, const Share mirrors, const Sh
 // The wall pass over the wall contacts of particles [particles.begin, particles.end): a range
 // of the wall table, which is stored by particle index. Returns whether an overlap exceeded
 // the blow-up limit.
-bool Simulation::wall_share(const Share particles, const double dt_eval) {
-  return cfg_.ledger ? wall_share_as<true>(particles, dt_eval)
-                     : wall_share_as<false>(particles, dt_eval);
+bool Simulation::wall_share(const Share particles, const double dt_eval, const bool stream) {
+  return cfg_.ledger ? wall_share_as<true>(particles, dt_eval, stream)
+                     : wall_share_as<false>(particles, dt_eval, stream);
 }
 
 template <bool Ledger>
-bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
+bool Simulation::wall_share_as(const Share particles, const double dt_eval, const bool stream) {
   WallContactTable& t = wall_contacts_;
   WallPass<kPackWidth, Ledger> pass{
       P_.x.data(),        P_.v.data(),      P_.w.data(),      P_.radius.data(),
@@ -113,7 +113,7 @@ bool Simulation::wall_share_as(const Share particles, const double dt_eval) {
       t.params.data(),    t.state.data(),   t.out.data(),     t.dissipation.data(),
       cfg_.model,         cfg_.wall_model,  {},               {},
       {},                 dt_eval,          cfg_.max_overlap_fraction,
-      t.sum_rows.data()};
+      t.sum_rows.data(),  stream};
   for (int q = 0; q < walls::kWallCount; ++q) {
     const auto id = static_cast<walls::WallId>(q);
     const int a = walls::axis_of(id);
@@ -146,16 +146,14 @@ void Simulation::sum_wall_contacts() {
   for (std::size_t begin = 0; begin < n; begin += kReductionBlock) {
     contact::Dissipation block{};
     for (std::size_t e = begin; e < std::min(n, begin + kReductionBlock); ++e) {
-      if (e + kSumAhead < n) {  // a row spans one line or two
-        const char* const ahead = reinterpret_cast<const char*>(rows + by_id[e + kSumAhead]);
-        __builtin_prefetch(ahead);
-        __builtin_prefetch(ahead + sizeof(WallSumRow) - 1);
-      }
-      const WallSumRow& c = rows[by_id[e]];
-      if (!c.active) continue;
-      force[c.wall] += c.force;
-      stiffness[c.wall] += c.K_n;
-      ++contacts[c.wall];
+      if (e + kSumAhead < n) __builtin_prefetch(rows + by_id[e + kSumAhead]);  // one line
+      const std::uint32_t k = by_id[e];
+      if (!wall_contacts_.active[k]) continue;
+      const WallSumRow& c = rows[k];
+      const int q = wall_contacts_.wall[k];
+      force[q] += c.force;
+      stiffness[q] += c.K_n;
+      ++contacts[q];
       if (cfg_.ledger) block += c.dissipated;
     }
     dissipated += block;

@@ -205,8 +205,9 @@ class Simulation {
   bool pair_share_as(Share blocks, Share mirrors, Share particles, double dt_eval);
   template <int W, bool Ledger, bool Dashpots>
   bool pair_share_on(Share blocks, Share mirrors, Share particles, double dt_eval, bool stream_rows);
-  bool wall_share(Share particles, double dt_eval);
-  template <bool Ledger> bool wall_share_as(Share particles, double dt_eval);
+  // stream: the walls' sums' rows stored past the caches (another thread reads them).
+  bool wall_share(Share particles, double dt_eval, bool stream);
+  template <bool Ledger> bool wall_share_as(Share particles, double dt_eval, bool stream);
   void sum_wall_contacts();
   void check_blow_up_particles() const;   // checks.cpp
   // Non-finite state, or moving more than max_step_fraction of its radius in one step

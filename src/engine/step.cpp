@@ -419,7 +419,8 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
                                        : all      ? Share{0, particle_blocks}
                                                   : none;
     const double t0 = omp_get_wtime();
-    bad |= wall_share(particles, dt_eval) ? 1 : 0;
+    bad |= wall_share(particles, dt_eval, threads > 1) ? 1 : 0;
+    if (threads > 1) streaming_fence();  // the rows streamed, before the first thread reads them
     walls_done.fetch_add(1, std::memory_order_release);
     bad |= pair_share(blocks, mirrors, particles, dt_eval) ? 1 : 0;
     if (me == 0) law_s = since(t0);

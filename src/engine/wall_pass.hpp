@@ -17,6 +17,7 @@
 #include "contact/pack.hpp"
 #include "contact/params.hpp"
 #include "core/pack.hpp"
+#include "core/parallel.hpp"
 #include "engine/contact_table.hpp"
 #include "engine/pair_pass.hpp"
 #include "walls/wall.hpp"
@@ -42,16 +43,16 @@ struct WallPass {
                                       // its inward unit normal, its velocity this step [m/s]
   double dt;                    // [s]
   double max_overlap_fraction;  // of the radius: the blow-up limit
-  // The walls' sums' rows (WallContactTable::sum_rows); none: not kept.
+  // The walls' sums' rows (WallContactTable::sum_rows); none: not kept. stream: stored past
+  // the caches (store_line_streaming), for a team whose first thread reads them.
   WallSumRow* rows = nullptr;
+  bool stream = false;
   // Entry k's row from this evaluation: its force, stiffness and dissipation.
   void set_row(std::size_t k, const Vec3& force, const contact::Dissipation& dissipated) const {
     if (!rows) return;
-    WallSumRow& row = rows[k];
-    row.force = force;
-    row.K_n = params[k].K_n;
-    row.dissipated = dissipated;
-    row.active = 1;
+    const WallSumRow row{force, params[k].K_n, dissipated};
+    if (stream) store_line_streaming(rows + k, &row);
+    else rows[k] = row;
   }
 
   // --- gap test: the distance of the centre from the wall's plane [m] ---
@@ -68,7 +69,6 @@ struct WallPass {
       active[k] = 0;
       flags[k] = 0;
       state[k] = {};
-      if (rows) rows[k].active = 0;
     } else {
       params[k] = contact::sphere_wall_params(model, wall_model, r[p[k]]);
       state[k] = {};
