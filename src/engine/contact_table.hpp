@@ -217,12 +217,12 @@ class PairTable {
 };
 
 // What the walls' sums (Simulation::sum_wall_contacts) read of one wall contact, written by
-// the wall pass: a line or two per contact, where the table's arrays would be four or five.
+// the wall pass: one cache line per contact, where the table's arrays would be four or five.
 // The sums run on the first thread; so on two threads they read no line of the table that
 // the other thread keeps in its cache from one step to the next (their reads of the table's
-// lines made the other thread's wall pass take over twice as long, docs/benchmark.md).
-// One cache line: on two threads the wall pass streams it past its caches
-// (store_line_streaming). Whether the contact touches, and its wall, are the table's.
+// lines made the other thread's wall pass take over twice as long, docs/benchmark.md), and
+// the wall pass streams the rows past its caches (store_line_streaming). Whether the contact
+// touches, and its wall, the sums read from the table (active, wall).
 struct alignas(64) WallSumRow {
   Vec3 force;                       // on the particle [N]
   double K_n = 0.0;                 // normal stiffness [N/m]
