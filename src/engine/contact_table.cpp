@@ -273,7 +273,6 @@ void WallContactTable::rebuild(std::vector<std::pair<std::uint32_t, std::uint8_t
   params.assign(n, {});
   state.assign(n, {});
   out.assign(n, {});
-  dissipation.assign(n, {});
   adopt_history(*this, keys, history);
   first.assign(ids.size(), 0);
   count.assign(ids.size(), 0);

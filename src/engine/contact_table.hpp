@@ -248,7 +248,6 @@ class WallContactTable {
   std::vector<contact::ContactParams> params;
   std::vector<contact::ContactState> state;
   std::vector<ContactForces> out;              // on the particle (torque_j unused)
-  std::vector<contact::Dissipation> dissipation;
   void set_params(std::size_t k, const contact::ContactParams& q) { params[k] = q; }
   contact::ContactState state_of(std::size_t k) const { return state[k]; }
   void set_state(std::size_t k, const contact::ContactState& s) { state[k] = s; }

@@ -110,10 +110,10 @@ bool Simulation::wall_share_as(const Share particles, const double dt_eval, cons
   WallPass<kPackWidth, Ledger> pass{
       P_.x.data(),        P_.v.data(),      P_.w.data(),      P_.radius.data(),
       t.p.data(),         t.wall.data(),    t.active.data(),  t.flags.data(),
-      t.params.data(),    t.state.data(),   t.out.data(),     t.dissipation.data(),
-      cfg_.model,         cfg_.wall_model,  {},               {},
-      {},                 dt_eval,          cfg_.max_overlap_fraction,
-      t.sum_rows.data(),  stream};
+      t.params.data(),    t.state.data(),   t.out.data(),     cfg_.model,
+      cfg_.wall_model,    {},               {},               {},
+      dt_eval,            cfg_.max_overlap_fraction,          t.sum_rows.data(),
+      stream};
   for (int q = 0; q < walls::kWallCount; ++q) {
     const auto id = static_cast<walls::WallId>(q);
     const int a = walls::axis_of(id);

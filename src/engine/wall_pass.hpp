@@ -25,7 +25,7 @@
 namespace granlab::engine {
 
 // The particles' and the wall table's arrays, the walls' planes this step and the models. W:
-// the width of the packs. Ledger: the law also gives each contact's dissipation.
+// the width of the packs. Ledger: the law also gives each contact's dissipation (in its row).
 template <int W, bool Ledger>
 struct WallPass {
   const Vec3 *x, *v, *w;  // particle positions [m], velocities [m/s], spins [rad/s]
@@ -36,7 +36,6 @@ struct WallPass {
   contact::ContactParams* params;
   contact::ContactState* state;
   ContactForces* out;
-  contact::Dissipation* diss;
   contact::ModelParams model;
   contact::WallModel wall_model;
   std::array<Vec3, walls::kWallCount> point, normal, velocity;  // a point of each plane [m],
@@ -86,7 +85,6 @@ struct WallPass {
     const contact::ContactResult res = contact::evaluate(params[k], state[k], m, Ledger);
     out[k] = {res.force_i, res.torque_i, {}};
     flags[k] = flags_of(res.sliding, res.rolling, res.twisting);
-    if constexpr (Ledger) diss[k] = res.dissipated;
     set_row(k, res.force_i, Ledger ? res.dissipated : contact::Dissipation{});
     return m.u_n > max_overlap_fraction * r[i];
   }
@@ -121,7 +119,7 @@ struct WallPass {
       out[k[l]] = {granlab::lane(res.force_i, l), granlab::lane(res.torque_i, l), {}};
       flags[k[l]] = flags_of(res.sliding[l], res.rolling[l], res.twisting[l]);
       contact::Dissipation d{};
-      if constexpr (Ledger) diss[k[l]] = d = contact::dissipation_lane(res.dissipated, l);
+      if constexpr (Ledger) d = contact::dissipation_lane(res.dissipated, l);
       set_row(k[l], out[k[l]].force_i, d);
     }
     return any_lane(m.u_n > max_overlap_fraction * ri);

@@ -40,8 +40,8 @@ struct Box6 {
     std::vector<contact::ContactParams> params;
     std::vector<contact::ContactState> state;
     std::vector<ContactForces> out;
-    std::vector<contact::Dissipation> diss;
-    explicit Table(std::size_t n) : active(n), flags(n), params(n), state(n), out(n), diss(n) {}
+    std::vector<WallSumRow> rows;  // the walls' sums' rows (force, K_n, dissipation)
+    explicit Table(std::size_t n) : active(n), flags(n), params(n), state(n), out(n), rows(n) {}
   };
 
   Box6(std::uint64_t seed, bool dashpots, bool mixed_dashpots) {
@@ -83,8 +83,8 @@ struct Box6 {
   WallPass<W, Ledger> pass(Table& t, double dt) const {
     WallPass<W, Ledger> s{x.data(),  v.data(),      w.data(),       r.data(),      p.data(),
                           wall.data(), t.active.data(), t.flags.data(), t.params.data(),
-                          t.state.data(), t.out.data(), t.diss.data(),  model,         wall_model,
-                          {},        {},            {},             dt,            0.05};
+                          t.state.data(), t.out.data(), model,          wall_model,    {},
+                          {},        {},            dt,             0.05,          t.rows.data()};
     for (int q = 0; q < walls::kWallCount; ++q) {
       const auto id = static_cast<walls::WallId>(q);
       const int a = walls::axis_of(id);
@@ -129,8 +129,12 @@ void expect_packs_match_one_by_one(std::uint64_t seed, bool mixed = false) {
       const ContactForces &f = scalar.out[k], &e = packed.out[k];
       ASSERT_TRUE(same_bits(f.force_i, e.force_i) && same_bits(f.torque_i, e.torque_i))
           << "forces of entry " << k << " at step " << step;
+      const WallSumRow &a = scalar.rows[k], &c = packed.rows[k];
+      ASSERT_TRUE(same_bits(a.force, c.force) && same_bits(a.force, f.force_i) && a.K_n == c.K_n &&
+                  a.K_n == scalar.params[k].K_n)
+          << "row of entry " << k << " at step " << step;
       if constexpr (Ledger) {
-        ASSERT_TRUE(same_bits(scalar.diss[k], packed.diss[k]))
+        ASSERT_TRUE(same_bits(a.dissipated, c.dissipated))
             << "dissipation of entry " << k << " at step " << step;
       }
     }
