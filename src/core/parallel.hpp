@@ -4,10 +4,10 @@
 // time slice), so small loops run on one thread. Results never depend on it: every parallel
 // loop in granlab is thread-count independent.
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
@@ -41,26 +41,25 @@ inline void prefetch_for_write(const void* p, std::size_t bytes) {
   for (std::size_t o = 0; o < bytes + skew; o += kLine) __builtin_prefetch(a - skew + o, 1);
 }
 
-// Stores the 64 bytes at `from` into the 64-byte aligned line `to` past the caches (a
-// non-temporal store: x86 MOVNTPD; elsewhere a plain copy). For a line that one core writes
+// Stores the eight values `v` into the 64-byte aligned line `to` past the caches (a
+// non-temporal store: x86 MOVNTPD; elsewhere plain stores). The line is made from the values
+// in registers: built in memory by narrower stores and then loaded whole, it would wait for
+// those stores (a wide load is not forwarded from narrow stores). For a line that one core writes
 // and another reads at every step: a plain store waits each time for the reader's copy to be
 // invalidated (about 10 ns a line on the project's machines), a streamed one does not (about
 // 1.5 ns; the reader then reads it from memory, about 2 ns a line in order). The reader must
 // see a streaming_fence() of the writer's before it reads (streamed stores are not ordered
 // with the others).
-inline void store_line_streaming(void* to, const void* from) {
+[[gnu::always_inline]] inline void store_line_streaming(double* to, const std::array<double, 8> v) {
 #if defined(__AVX512F__)
-  _mm512_stream_pd(static_cast<double*>(to), _mm512_loadu_pd(static_cast<const double*>(from)));
+  _mm512_stream_pd(to, _mm512_set_pd(v[7], v[6], v[5], v[4], v[3], v[2], v[1], v[0]));
 #elif defined(__AVX__)
-  for (int h = 0; h < 2; ++h)
-    _mm256_stream_pd(static_cast<double*>(to) + 4 * h,
-                     _mm256_loadu_pd(static_cast<const double*>(from) + 4 * h));
+  _mm256_stream_pd(to, _mm256_set_pd(v[3], v[2], v[1], v[0]));
+  _mm256_stream_pd(to + 4, _mm256_set_pd(v[7], v[6], v[5], v[4]));
 #elif defined(__SSE2__)
-  for (int h = 0; h < 4; ++h)
-    _mm_stream_pd(static_cast<double*>(to) + 2 * h,
-                  _mm_loadu_pd(static_cast<const double*>(from) + 2 * h));
+  for (int h = 0; h < 4; ++h) _mm_stream_pd(to + 2 * h, _mm_set_pd(v[2 * h + 1], v[2 * h]));
 #else
-  std::memcpy(to, from, 64);
+  for (int e = 0; e < 8; ++e) to[e] = v[e];
 #endif
 }
 // Orders this thread's streamed stores before its later stores (a release that another thread

@@ -229,6 +229,10 @@ struct alignas(64) WallSumRow {
   contact::Dissipation dissipated;  // this step's (with the ledger; else zero) [J]
 };
 static_assert(sizeof(WallSumRow) == 64, "a row is one cache line");
+static_assert(offsetof(WallSumRow, K_n) == 3 * sizeof(double) &&
+                  offsetof(WallSumRow, dissipated) == 4 * sizeof(double) &&
+                  offsetof(contact::Dissipation, D_visc) == 3 * sizeof(double),
+              "a row is force, K_n, D_s, D_r, D_t, D_visc: eight doubles in a row (WallPass::set_row)");
 
 // Sphere–wall contacts, stored by (particle index, wall): the contacts of a range of particles
 // (a thread's domain) are a range of the table. Every sum over them runs in (particle id,

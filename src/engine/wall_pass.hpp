@@ -49,9 +49,16 @@ struct WallPass {
   // Entry k's row from this evaluation: its force, stiffness and dissipation.
   void set_row(std::size_t k, const Vec3& force, const contact::Dissipation& dissipated) const {
     if (!rows) return;
-    const WallSumRow row{force, params[k].K_n, dissipated};
-    if (stream) store_line_streaming(rows + k, &row);
-    else rows[k] = row;
+    const double K_n = params[k].K_n;
+    if (stream) {
+      store_line_streaming(&rows[k].force.x, {force.x, force.y, force.z, K_n, dissipated.D_s,
+                                              dissipated.D_r, dissipated.D_t, dissipated.D_visc});
+    } else {  // value by value (a whole row made on the stack, then copied, waits for its parts)
+      WallSumRow& row = rows[k];
+      row.force = force;
+      row.K_n = K_n;
+      row.dissipated = dissipated;
+    }
   }
 
   // --- gap test: the distance of the centre from the wall's plane [m] ---
