@@ -32,8 +32,11 @@ inline void spin_pause() {
 // where the CPU has it). Where another core has read those lines since they were last written
 // here (the pair pass's records that other threads read, docs/engine.md "Threads"),
 // each store would otherwise wait for its line to be invalidated there, one after the other;
-// fetched ahead, many are under way at once. Changes no result.
-inline void prefetch_for_write(const void* p, std::size_t bytes) {
+// fetched ahead, many are under way at once. Changes no result. Always inlined, as every helper
+// that only prefetches: GCC 12 finds such a helper without side effects and deletes the calls
+// to it where it does not inline it, so that its prefetches are never issued (seen in the
+// optimiser's dumps: the prefetches are there before inlining, gone after).
+[[gnu::always_inline]] inline void prefetch_for_write(const void* p, std::size_t bytes) {
   if (bytes == 0) return;
   const char* const a = static_cast<const char*>(p);
   constexpr std::size_t kLine = 64;  // bytes

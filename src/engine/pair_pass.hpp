@@ -75,10 +75,9 @@ template <int W>
 }
 
 // The size of a pair table's per-step columns above which the pair pass prefetches their rows
-// itself (PairPass::prefetch_rows) [bytes]. Measured on the project's machines (medians of
-// alternating runs, docs/benchmark.md): 1 % slower with the 10k packing (6.2 MB of columns,
-// which stay in the cache between steps), no change with 20k (12.4 MB), 9 % faster with 40k
-// (25 MB) at 2 threads (within the noise at 1).
+// itself (PairPass::prefetch_rows) [bytes]: between the 10k packing's 6.2 MB of columns, which
+// stay in the cache from one step to the next, and the 40k packing's 25 MB, whose step the
+// prefetch makes about 3 % faster at 1 thread and at 2 (docs/benchmark.md).
 inline constexpr std::size_t kStreamedColumnsBytes = std::size_t{12} << 20;
 
 // The particles' and the pair table's arrays (raw pointers: the byte stores to the flags
@@ -156,8 +155,10 @@ struct PairPass {
       for (int q = l; q < l + 4; ++q) track(k + q, touching[q]);
     }
   }
+  // The prefetches below are always inlined: not inlined, GCC deletes the calls to them (see
+  // prefetch_for_write, core/parallel.hpp).
   // Start fetching what the law will read of the partners j of candidates k .. k+W-1.
-  void prefetch(std::size_t k) const {
+  [[gnu::always_inline]] void prefetch(std::size_t k) const {
     for (int l = 0; l < W; ++l) {  // a record spans one line or two
       const double* const first = vw[tj[k + l]].values();
       __builtin_prefetch(first);
@@ -166,14 +167,14 @@ struct PairPass {
   }
   // Start fetching what the gap test will read of the partners j of candidates k .. k+W-1
   // (at 40k spheres a tenth of the step is spent waiting for them without it).
-  void prefetch_gap(std::size_t k) const {
+  [[gnu::always_inline]] void prefetch_gap(std::size_t k) const {
     for (int l = 0; l < W; ++l) __builtin_prefetch(&xr[tj[k + l]]);  // one line
   }
   // Start fetching the table's blocks of candidates k .. k+W-1: the history, read once, and
   // the outputs, about to be stored. Only when the table is too large to stay
   // in the cache from one step to the next (stream_rows): the hardware's own prefetching does
   // not keep ahead of the table's streams then (docs/benchmark.md, "What bounds each case").
-  void prefetch_rows(std::size_t k) const {
+  [[gnu::always_inline]] void prefetch_rows(std::size_t k) const {
     for (std::size_t h = 0; h < W; h += B) columns->state.template prefetch_block<false>(k + h);
     const char* const first = reinterpret_cast<const char*>(columns->out.data() + k);
     constexpr std::size_t bytes = W * sizeof(PairForces);
@@ -251,9 +252,9 @@ struct PairPass {
 // touching contacts' dissipation is added to `dissipated` in entry order (the ledger's order:
 // the same at any pack width and thread count). Returns whether an overlap exceeded the
 // blow-up limit.
-template <int W, bool Ledger, bool Dashpots, int B>
-bool pair_range(const PairPass<W, Ledger, Dashpots, B> pass, std::size_t begin, std::size_t end,
-                contact::Dissipation& dissipated) {
+template <bool StreamRows, int W, bool Ledger, bool Dashpots, int B>
+bool pair_range_as(const PairPass<W, Ledger, Dashpots, B> pass, std::size_t begin,
+                   std::size_t end, contact::Dissipation& dissipated) {
   bool bad = false;
   std::size_t k = begin;
   if constexpr (W > 1)
@@ -261,7 +262,7 @@ bool pair_range(const PairPass<W, Ledger, Dashpots, B> pass, std::size_t begin, 
       if (k + 3 * W <= end) pass.prefetch(k + 2 * W);  // the partners two packs ahead
       if (k + 9 * W <= end) {
         pass.prefetch_gap(k + 8 * W);  // their positions, eight ahead
-        if (pass.stream_rows) pass.prefetch_rows(k + 8 * W);  // and the table's rows
+        if constexpr (StreamRows) pass.prefetch_rows(k + 8 * W);  // and the table's rows
       }
       const Gap<Pack<W>> g = pass.gaps(k);
       pass.track_block(k, g.touching);
@@ -273,6 +274,14 @@ bool pair_range(const PairPass<W, Ledger, Dashpots, B> pass, std::size_t begin, 
     if (g.touching) bad = pass.one(k, g.d, g.dist2, dissipated) || bad;
   }
   return bad;
+}
+// The loop with the rows' prefetch compiled in or out (pass.stream_rows): the loop over a table
+// that stays in the cache carries none of it.
+template <int W, bool Ledger, bool Dashpots, int B>
+bool pair_range(const PairPass<W, Ledger, Dashpots, B> pass, std::size_t begin, std::size_t end,
+                contact::Dissipation& dissipated) {
+  return pass.stream_rows ? pair_range_as<true>(pass, begin, end, dissipated)
+                          : pair_range_as<false>(pass, begin, end, dissipated);
 }
 
 }  // namespace granlab::engine

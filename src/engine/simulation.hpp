@@ -163,7 +163,6 @@ class Simulation {
   // the contact law (for the phase times).
   double contacts_and_forces(double dt_eval, bool kick);
   void sum_contact_forces(std::size_t p, Vec3& f, Vec3& m);  // step.cpp
-  void prefetch_contact_forces(std::size_t p) const;
   // The force phase on one block of kParticleBlock particles (step.cpp).
   struct ForceMode {
     bool damped;  // the local damping's terms are computed (else they are all +0)

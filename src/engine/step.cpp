@@ -135,7 +135,7 @@ void Simulation::integrate_first_half(const AffineMap map) {
   // The records of particles [a, b), fetched for writing kWriteAhead particles ahead: those
   // that another thread's pair pass read are on that core (prefetch_for_write).
   constexpr std::size_t kWriteAhead = 32;
-  auto prefetch_records = [&](std::size_t a, std::size_t b) {
+  auto prefetch_records = [&](std::size_t a, std::size_t b) __attribute__((always_inline)) {
     prefetch_for_write(xr + a, (b - a) * sizeof(PositionRadius));
     prefetch_for_write(vw + a, (b - a) * sizeof(VelocitySpin));
   };
@@ -184,25 +184,6 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
     m += wall_contacts_.out[q].torque_i;
   }
 }
-
-// Start fetching the outputs that sum_contact_forces(p) will read, a few particles ahead: at 40k
-// spheres they are no longer in the cache (docs/benchmark.md, "Where the time goes"). A side
-// of a pair is 48 bytes from the pair's first (i) or its fourth value (j): two lines at most.
-inline void Simulation::prefetch_contact_forces(std::size_t p) const {
-  if (pairs_.stale[p]) return;  // its lists are filtered again before they are read
-  const std::uint32_t* act = pairs_.act.data();
-  const PairForces* out = pairs_.columns.out.data();
-  const std::uint32_t mid = pairs_.act_mid[p], end = pairs_.act_end[p];
-  for (std::uint32_t e = pairs_.inc_start[p]; e < end; ++e) {  // one loop, as the sums
-    const double* side = out[act[e]].values() + (e < mid ? 3 : 0);
-    __builtin_prefetch(side);
-    __builtin_prefetch(side + 5);
-  }
-}
-
-namespace {
-inline constexpr std::size_t kPrefetchAhead = 8;  // particles
-}  // namespace
 
 // The force phase on particles [b kParticleBlock, (b + 1) kParticleBlock) ∩ [0, N), per
 // particle: the contact force and moment summed in the fixed order of sum_contact_forces
@@ -275,7 +256,6 @@ void Simulation::force_block_as(const std::size_t b, const bool kick) {
   DampingWork sum;
   const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
   for (std::size_t p = begin; p < end; ++p) {
-    if (p + kPrefetchAhead < end) prefetch_contact_forces(p + kPrefetchAhead);
     Vec3 f, m;
     sum_contact_forces(p, f, m);
     force_out[p] = f + g * mass[p];
