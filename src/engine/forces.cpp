@@ -26,8 +26,8 @@ namespace granlab::engine {
 // each. The same bits either way (each lane has those of the one-contact law). Measured on the
 // project's machines (docs/benchmark.md): the packs of 8 are 3–5 % faster than those of 4 with
 // the 10k packing and the lab sample, and 5 % (1 thread) and 9 % (2 threads) faster with 40k,
-// whose table streams from memory, with its rows fetched ahead (PairPass::prefetch_rows). The
-// law's variant (ledger, dashpots) is chosen here, once per share.
+// whose table streams from memory (measured before its rows' prefetch was issued). The law's
+// variant (ledger, dashpots) is chosen here, once per share.
 bool Simulation::pair_share(const Share blocks, const Share mirrors, const Share particles,
                             const double dt_eval) {
   const bool dashpots = cfg_.model.c_n > 0.0 || cfg_.model.c_s > 0.0;
