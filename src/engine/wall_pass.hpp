@@ -42,13 +42,12 @@ struct WallPass {
                                       // its inward unit normal, its velocity this step [m/s]
   double dt;                    // [s]
   double max_overlap_fraction;  // of the radius: the blow-up limit
-  // The walls' sums' rows (WallContactTable::sum_rows); none: not kept. stream: stored past
-  // the caches (store_line_streaming), for a team whose first thread reads them.
-  WallSumRow* rows = nullptr;
+  // The walls' sums' rows (WallContactTable::sum_rows). stream: stored past the caches
+  // (store_line_streaming), for a team whose first thread reads them.
+  WallSumRow* rows;
   bool stream = false;
   // Entry k's row from this evaluation: its force, stiffness and dissipation.
   void set_row(std::size_t k, const Vec3& force, const contact::Dissipation& dissipated) const {
-    if (!rows) return;
     const double K_n = params[k].K_n;
     if (stream) {
       store_line_streaming(&rows[k].force.x, {force.x, force.y, force.z, K_n, dissipated.D_s,

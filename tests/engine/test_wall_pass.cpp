@@ -115,7 +115,11 @@ void expect_packs_match_one_by_one(std::uint64_t seed, bool mixed = false) {
   for (int step = 0; step < 120; ++step) {
     b.move(g, dt);
     const bool bad_scalar = wall_range(b.pass<1, Ledger>(scalar, dt), 0, n);
-    const bool bad_packed = wall_range(b.pass<W, Ledger>(packed, dt), 0, n);
+    // The packed pass streams its rows (as on two threads), the scalar one stores them.
+    WallPass<W, Ledger> streaming = b.pass<W, Ledger>(packed, dt);
+    streaming.stream = true;
+    const bool bad_packed = wall_range(streaming, 0, n);
+    streaming_fence();
     b.mix(scalar);
     b.mix(packed);
     EXPECT_EQ(bad_scalar, bad_packed);
