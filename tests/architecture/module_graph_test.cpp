@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/run_granlab.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,13 +37,6 @@ const std::vector<External>& externals() {
       {std::regex(R"(#\s*include\s*<nlohmann/)"), "nlohmann_json::nlohmann_json"},
   };
   return list;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // module_graph.txt: one line per module, "name: dep dep ...", deps as CMake targets.
@@ -68,7 +63,7 @@ Graph used_graph(const Graph& modules) {
   for (const auto& [name, _] : modules) {
     auto& uses = g[name];
     for (const auto& entry : fs::directory_iterator(fs::path(GRANLAB_SOURCE_DIR) / "src" / name)) {
-      const std::string text = read_text(entry.path());
+      const std::string text = granlab::testing::read_file(entry.path());
       for (std::sregex_iterator it(text.begin(), text.end(), quoted), end; it != end; ++it) {
         const std::string other = (*it)[1];
         if (other != name) uses.insert(other);

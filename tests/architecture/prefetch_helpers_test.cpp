@@ -7,22 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/run_granlab.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The definitions of prefetch helpers in `text` that are not marked always_inline, as
 // "line: text" (a definition: a function or lambda named prefetch..., its body's brace on the
@@ -55,7 +49,7 @@ TEST(PrefetchHelpers, EveryHelperInTheSourcesIsAlwaysInlined) {
   for (const auto& entry : fs::recursive_directory_iterator(fs::path(GRANLAB_SOURCE_DIR) / "src")) {
     const auto ext = entry.path().extension();
     if (ext != ".hpp" && ext != ".cpp") continue;
-    const std::string text = read_text(entry.path());
+    const std::string text = granlab::testing::read_file(entry.path());
     for (std::sregex_iterator it(text.begin(), text.end(), any_helper), end; it != end; ++it)
       ++helpers_seen;
     for (const std::string& where : not_inlined(text))
