@@ -50,6 +50,10 @@ void PairTable::rebuild(std::span<const neighbour::Pair> pairs, std::span<const 
   const std::size_t n = pairs.size();
   n_ = n;
   domains_ = {};
+  // Room for the mirrors that arrange() adds past the candidates (a few per cent of them on
+  // two threads): added, they then fit without moving the table (a move touches new pages,
+  // core/memory_policy.hpp).
+  reserve_entries(n + n / 4);
   i.resize(n);
   j.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -130,6 +134,15 @@ std::size_t PairTable::find(std::uint32_t a, std::uint32_t b,
   for (std::uint32_t e = inc_mid[a]; e < inc_start[a + 1]; ++e)
     if (j[inc[e]] == b) return inc[e];
   return size();
+}
+
+void PairTable::reserve_entries(const std::size_t n) {
+  i.reserve(n);
+  j.reserve(n);
+  active.reserve(n);
+  flags.reserve(n);
+  params.reserve(n);
+  columns.reserve(n);
 }
 
 void PairTable::copy_contact(std::size_t k, const PairTable& from, std::size_t kf) {

@@ -102,6 +102,10 @@ struct PairColumns {
     state.resize(n);
     out.resize(n, PairForces{});
   }
+  void reserve(std::size_t n) {  // room for n entries (no value changes)
+    state.reserve(n);
+    out.reserve(n);
+  }
   // What one entry takes in the two [bytes].
   static constexpr std::size_t bytes_per_entry() {
     return sizeof(double) * StateValues::count + sizeof(PairForces);
@@ -210,6 +214,7 @@ class PairTable {
   const Domains& domains() const { return domains_; }
 
  private:
+  void reserve_entries(std::size_t n);
   void copy_contact(std::size_t k, const PairTable& from, std::size_t kf);
   void copy_entry(std::size_t to, std::size_t from);
   std::size_t n_ = 0;

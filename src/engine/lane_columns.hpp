@@ -38,6 +38,8 @@ class LaneColumns {
     blocks_.resize((n + W - 1) / W, Block{});
   }
   std::size_t size() const { return n_; }
+  // Room for n entries without a new allocation (no value changes).
+  void reserve(std::size_t n) { blocks_.reserve((n + W - 1) / W); }
 
   One get(std::size_t k) const {
     One x{};
