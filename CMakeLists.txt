@@ -58,6 +58,14 @@ endif()
 target_compile_options(granlab_codegen INTERFACE -ffp-contract=off)
 # sqrt need not set errno (no branch around every sqrtsd); results are unchanged.
 target_compile_options(granlab_codegen INTERFACE -fno-math-errno)
+# Every function and loop starts on a cache line (64 bytes). Otherwise where a hot loop falls
+# depends on the size of all the code linked before it, and so on unrelated changes: one
+# change to another file (the thread governor) made the static benchmark 5 % slower at one
+# thread and the force phase 25 % slower, with the same instructions (docs/benchmark.md,
+# "Code alignment"). Results are unchanged.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(granlab_codegen INTERFACE -falign-functions=64 -falign-loops=64)
+endif()
 
 # granlab_module(NAME DEPS ...): a static library from src/NAME/*.cpp (header-only if none).
 function(granlab_module NAME)
