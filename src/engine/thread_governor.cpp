@@ -15,6 +15,7 @@ double median(std::vector<double> t) {
 ThreadGovernor::ThreadGovernor(int max_threads, Settings s)
     : max_(max_threads < 1 ? 1 : max_threads), s_(s) {
   s_.trial_steps = std::max(1, s_.trial_steps);
+  s_.verdict_steps = std::clamp(s_.verdict_steps, 1, s_.trial_steps);
   s_.watch_steps = std::max(1, s_.watch_steps);
   times_.reserve(static_cast<std::size_t>(std::max(s_.trial_steps, s_.watch_steps)));
 }
@@ -35,6 +36,12 @@ void ThreadGovernor::start(Phase p) {
   if (p == Phase::run) run_left_ = s_.period_steps;
 }
 
+void ThreadGovernor::choose(const double median_one) {
+  median_one_ = median_one;
+  chosen_ = median_one_ <= median_all_ ? 1 : max_;
+  start(Phase::run);
+}
+
 void ThreadGovernor::record(double seconds) {
   (threads() == 1 ? steps_one_ : steps_all_) += 1;
   if (max_ == 1) return;
@@ -45,12 +52,14 @@ void ThreadGovernor::record(double seconds) {
       median_all_ = median(times_);
       start(Phase::trial_one);
       return;
-    case Phase::trial_one:
-      if (static_cast<int>(times_.size()) < s_.trial_steps) return;
-      median_one_ = median(times_);
-      chosen_ = median_one_ <= median_all_ ? 1 : max_;
-      start(Phase::run);
+    case Phase::trial_one: {
+      const int n = static_cast<int>(times_.size());
+      if (n < s_.verdict_steps) return;
+      const double m = median(times_);
+      const bool clear = m > s_.clear_factor * median_all_ || s_.clear_factor * m < median_all_;
+      if (clear || n >= s_.trial_steps) choose(m);
       return;
+    }
     case Phase::run: {
       --run_left_;
       if (static_cast<int>(times_.size()) >= s_.watch_steps) {

@@ -7,7 +7,8 @@
 // step's wall time, and judges by medians, so a slow step of its own (a neighbour rebuild, a
 // checkpoint) does not decide; and while it runs a stretch it watches the steps, and trials
 // again at once when they have become much slower than the trial that chose the count (other
-// work has come to the machine).
+// work has come to the machine). A trial of one thread whose first steps already differ
+// clearly from all threads' ends there: the trials cost little when the answer is plain.
 
 #include <cstdint>
 #include <vector>
@@ -18,6 +19,9 @@ class ThreadGovernor {
  public:
   struct Settings {
     int trial_steps = 40;         // steps timed per candidate count
+    int verdict_steps = 8;        // steps of the trial of one thread after which a clear
+                                  // verdict ends it
+    double clear_factor = 1.25;   // a median this much slower or faster than all threads' is clear
     int period_steps = 4000;      // steps of a stretch between two trials
     int watch_steps = 100;        // steps per window watched during a stretch
     double slower_factor = 1.5;   // a window this much slower (median) than the trial: trial again
@@ -39,6 +43,7 @@ class ThreadGovernor {
  private:
   enum class Phase { trial_all, trial_one, run };
   void start(Phase p);
+  void choose(double median_one);  // the count of the stretch, from the trial of one thread
   int max_;
   Settings s_;
   Phase phase_ = Phase::trial_all;

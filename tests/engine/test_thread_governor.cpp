@@ -24,20 +24,40 @@ std::pair<std::int64_t, std::int64_t> drive(ThreadGovernor& g, std::int64_t step
 }
 
 TEST(ThreadGovernor, RunsTheStretchWithTheFasterCount) {
-  ThreadGovernor idle(2);  // trials of 40 steps, stretches of 4000
-  const auto [one, all] = drive(idle, 4080, 1.0, 0.55);  // two threads faster: idle machine
+  // Trials of 40 steps, stretches of 4000; a trial of one thread whose first 8 steps are
+  // clearly (1.25×) slower or faster than all threads' ends there.
+  ThreadGovernor idle(2);
+  const auto [one, all] = drive(idle, 4048, 1.0, 0.55);  // two threads faster: idle machine
   EXPECT_EQ(idle.chosen(), 2);
-  EXPECT_EQ(one, 40);  // only the trial of one thread
+  EXPECT_EQ(one, 8);  // only the trial of one thread, cut short
   EXPECT_EQ(all, 4040);
-  EXPECT_EQ(idle.steps_with_one(), 40);
+  EXPECT_EQ(idle.steps_with_one(), 8);
   EXPECT_EQ(idle.steps_with_all(), 4040);
 
   ThreadGovernor loaded(2);
-  const auto [one2, all2] = drive(loaded, 4080, 1.0, 3.0);  // shared machine: one is faster
+  const auto [one2, all2] = drive(loaded, 4048, 1.0, 3.0);  // shared machine: one is faster
   EXPECT_EQ(loaded.chosen(), 1);
   EXPECT_EQ(all2, 40);  // only the trial of two
-  EXPECT_EQ(one2, 4040);
+  EXPECT_EQ(one2, 4008);
   EXPECT_EQ(loaded.early_trials(), 0);
+}
+
+TEST(ThreadGovernor, ACloseTrialRunsItsWholeLength) {
+  // Two threads only 1.1× faster: not clear after 8 steps, so all 40 are timed.
+  ThreadGovernor g(2);
+  const auto [one, all] = drive(g, 4080, 1.0, 0.91);
+  EXPECT_EQ(g.chosen(), 2);
+  EXPECT_EQ(one, 40);
+  EXPECT_EQ(all, 4040);
+  // Nor does one slow step among the first decide: 8 steps of which one is a rebuild's.
+  ThreadGovernor h(2);
+  drive(h, 40, 1.0, 0.6);
+  for (int s = 0; s < 8; ++s) {
+    ASSERT_EQ(h.threads(), 1);
+    h.record(s == 2 ? 30.0 : 0.65);  // one thread as fast as two, but for one step
+  }
+  EXPECT_EQ(h.threads(), 1) << "a trial that is not clear goes on";
+  EXPECT_EQ(h.chosen(), 0);
 }
 
 TEST(ThreadGovernor, TrialsAgainAfterEachPeriodAndFollowsAChange) {
