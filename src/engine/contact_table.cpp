@@ -136,6 +136,15 @@ std::size_t PairTable::find(std::uint32_t a, std::uint32_t b,
   return size();
 }
 
+void PairTable::resize_entries(const std::size_t n) {
+  i.resize(n, 0);
+  j.resize(n, 0);
+  active.resize(n, 0);
+  flags.resize(n, 0);
+  params.resize(n, {});
+  columns.resize(n);
+}
+
 void PairTable::reserve_entries(const std::size_t n) {
   i.reserve(n);
   j.reserve(n);
@@ -179,12 +188,7 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
   const std::size_t particle_blocks = (np + kParticleBlock - 1) / kParticleBlock;
   const std::size_t pair_blocks = (n + kReductionBlock - 1) / kReductionBlock;
   // The mirrors of an earlier arrangement go; the candidates keep their entries.
-  i.resize(n);
-  j.resize(n);
-  active.resize(n);
-  flags.resize(n);
-  params.resize(n);
-  columns.resize(n);
+  resize_entries(n);
   // The particles that read a mirror, before or after, have their lists filtered again.
   for (std::size_t p = 0; p < np; ++p)
     for (std::uint32_t e = inc_start[p]; e < inc_start[p + 1]; ++e)
@@ -238,12 +242,7 @@ void PairTable::arrange(const int threads, const std::span<const std::size_t> cu
     end = d.mirror_end[t];
   }
   // Entries between two threads' mirrors are never evaluated: inactive, particles 0 and 0.
-  i.resize(end, 0);
-  j.resize(end, 0);
-  active.resize(end, 0);
-  flags.resize(end, 0);
-  params.resize(end, {});
-  columns.resize(end);
+  resize_entries(end);
   for (int t = 0; t < threads; ++t)
     for (std::size_t q = 0; q < mirrored[t].size(); ++q) {
       const std::uint32_t k = mirrored[t][q];

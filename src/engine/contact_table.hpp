@@ -214,6 +214,9 @@ class PairTable {
   const Domains& domains() const { return domains_; }
 
  private:
+  // The per-entry arrays (i, j, active, flags, params, columns) at n entries: the first keep
+  // their values, new ones are zero (inactive, particles 0 and 0); or room for n of them.
+  void resize_entries(std::size_t n);
   void reserve_entries(std::size_t n);
   void copy_contact(std::size_t k, const PairTable& from, std::size_t kf);
   void copy_entry(std::size_t to, std::size_t from);
