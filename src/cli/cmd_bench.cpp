@@ -37,6 +37,7 @@ struct BenchOptions {
   std::string lab_state, lab_config;
   std::int64_t steps = 2000;
   int threads = 1;
+  int compare_steps = 0;  // --compare-threads
 };
 
 // The JSW parameters closest to the benchmark's springs (docs/benchmark.md):
@@ -72,6 +73,29 @@ void report_core_latency(int threads) {
                          "thread answered)\n");
 }
 
+// The COMPARE line of `bench --lab --compare-threads`: the one-thread and all-thread step
+// times and the gain, and on stderr the gain of each tenth of the stretch (how it changes
+// along a shear).
+void print_thread_comparison(const runs::ThreadComparison& c, const BenchOptions& o) {
+  std::printf("COMPARE stretch_steps=%d threads=%d pairs=%d one_us_per_step=%.1f "
+              "all_us_per_step=%.1f gain_of_means=%.3f gain_median=%.3f gain_min=%.3f "
+              "gain_max=%.3f\n",
+              o.compare_steps, c.threads, c.pairs, c.one_s_per_step * 1e6, c.all_s_per_step * 1e6,
+              c.all_s_per_step > 0.0 ? c.one_s_per_step / c.all_s_per_step : 0.0, c.gain_median,
+              c.gain_min, c.gain_max);
+  std::fflush(stdout);
+  if (c.gains.size() < 10) return;
+  std::fprintf(stderr, "granlab bench --lab: the gain of each tenth of the stretch (its one-thread "
+                       "stretches' median):");
+  for (int t = 0; t < 10; ++t) {
+    const std::size_t a = c.gains.size() * t / 10, b = c.gains.size() * (t + 1) / 10;
+    std::vector<double> part(c.gains.begin() + a, c.gains.begin() + b);
+    std::nth_element(part.begin(), part.begin() + part.size() / 2, part.end());
+    std::fprintf(stderr, " %.3f", part[part.size() / 2]);
+  }
+  std::fprintf(stderr, "\n");
+}
+
 // The lab benchmark: the shear stage from a saved isotropic state; one BENCH line.
 void run_lab_bench(const BenchOptions& o) {
   lab::LabConfig cfg = o.lab_config.empty()
@@ -81,7 +105,7 @@ void run_lab_bench(const BenchOptions& o) {
   prefer_short_spin(o.threads);
   omp_set_num_threads(o.threads);
   report_core_latency(o.threads);
-  const runs::LabBenchResult r = runs::lab_benchmark(cfg, o.lab_state, o.steps);
+  const runs::LabBenchResult r = runs::lab_benchmark(cfg, o.lab_state, o.steps, o.compare_steps);
   const engine::PhaseTimes& t = r.phases;
   const double rows = std::max(0.0, r.loop_s - t.total());
   auto share = [&](double x) { return 100.0 * x / r.loop_s; };
@@ -96,6 +120,7 @@ void run_lab_bench(const BenchOptions& o) {
       static_cast<long long>(r.neighbour_builds), r.threads, share(t.integrate), share(t.walls),
       share(t.neighbours), share(t.contacts), share(t.forces), share(t.book_keeping), share(rows));
   std::fflush(stdout);
+  if (o.compare_steps > 0) return print_thread_comparison(runs::compare_threads(r.stretches), o);
   std::fprintf(stderr, "granlab bench --lab: %lld of the %lld steps with %d thread(s), %lld with 1 "
                "(the thread governor, docs/lab.md \"Threads\")\n",
                static_cast<long long>(r.steps - r.steps_with_one), static_cast<long long>(r.steps),
@@ -175,6 +200,11 @@ void add_bench_command(CLI::App& app, int& status) {
   cmd->add_option("--steps", opts->steps, "number of timed steps")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
   cmd->add_option("--threads", opts->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--compare-threads", opts->compare_steps,
+                  "with --lab and --threads 2 or more: stretches of this many steps alternately "
+                  "at all threads and at one, and a COMPARE line of what the threads gave")
+      ->needs(lab)
+      ->check(CLI::Range(1, 100000000));
   cmd->callback([opts, &status] {
     if (opts->packing.empty() && opts->lab_state.empty())
       throw Error("bench: give --packing FILE (the static-packing benchmark) or --lab "

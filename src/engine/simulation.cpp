@@ -99,12 +99,12 @@ void Simulation::step(std::int64_t n) {
   omp_set_num_threads(governor_->max_threads());
 }
 
-void Simulation::set_thread_governor(int max_threads) {
+void Simulation::set_thread_governor(int max_threads, const ThreadGovernor::Settings& settings) {
   if (max_threads <= 1) {
     governor_.reset();
     return;
   }
-  governor_ = std::make_shared<ThreadGovernor>(max_threads);
+  governor_ = std::make_shared<ThreadGovernor>(max_threads, settings);
 }
 
 void Simulation::add_particles(const std::vector<NewParticle>& add) {

@@ -53,8 +53,9 @@ class Simulation {
   void step(std::int64_t n = 1);
   // Up to max_threads OpenMP threads, each stretch of steps with whichever of one thread and
   // max_threads was faster in the last short timed trial (thread_governor.hpp); ≤ 1: off (the
-  // steps run with the caller's OpenMP setting). Results do not depend on it.
-  void set_thread_governor(int max_threads);
+  // steps run with the caller's OpenMP setting). Results do not depend on it. `settings`:
+  // the governor's (ThreadGovernor::Settings; its compare_steps makes it a measurement).
+  void set_thread_governor(int max_threads, const ThreadGovernor::Settings& settings = {});
   const ThreadGovernor* thread_governor() const { return governor_.get(); }  // null when off
   // Time each phase of the step from now on (true; the sums restart) or stop timing (false).
   void set_phase_timing(bool on) { phase_times_ = on ? std::make_shared<PhaseTimes>() : nullptr; }

@@ -22,6 +22,7 @@ ThreadGovernor::ThreadGovernor(int max_threads, Settings s)
 
 int ThreadGovernor::threads() const {
   if (max_ == 1) return 1;
+  if (s_.compare_steps > 0) return compare_one_ ? 1 : max_;
   switch (phase_) {
     case Phase::trial_all: return max_;
     case Phase::trial_one: return 1;
@@ -45,6 +46,15 @@ void ThreadGovernor::choose(const double median_one) {
 void ThreadGovernor::record(double seconds) {
   (threads() == 1 ? steps_one_ : steps_all_) += 1;
   if (max_ == 1) return;
+  if (s_.compare_steps > 0) {  // the comparison: the step's time to its stretch
+    if (stretches_.empty() || stretches_.back().steps == s_.compare_steps)
+      stretches_.push_back({threads(), 0, 0.0});
+    Stretch& now = stretches_.back();
+    ++now.steps;
+    now.seconds += seconds;
+    if (now.steps == s_.compare_steps) compare_one_ = !compare_one_;
+    return;
+  }
   times_.push_back(seconds);
   switch (phase_) {
     case Phase::trial_all:

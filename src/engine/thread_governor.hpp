@@ -25,6 +25,16 @@ class ThreadGovernor {
     int period_steps = 4000;      // steps of a stretch between two trials
     int watch_steps = 100;        // steps per window watched during a stretch
     double slower_factor = 1.5;   // a window this much slower (median) than the trial: trial again
+    // A measurement instead of the policy above (`granlab bench --lab --compare-threads`):
+    // when > 0, no trials; the steps run in stretches of this many, alternately with all
+    // threads and with one (all first), and each stretch's wall time is kept (stretches()).
+    int compare_steps = 0;
+  };
+  // A stretch of the comparison: its thread count, its steps and their wall time [s].
+  struct Stretch {
+    int threads = 0;
+    std::int64_t steps = 0;
+    double seconds = 0.0;
   };
   // max_threads: the most threads to use (≥ 1).
   explicit ThreadGovernor(int max_threads) : ThreadGovernor(max_threads, Settings{}) {}
@@ -39,6 +49,8 @@ class ThreadGovernor {
   std::int64_t steps_with_one() const { return steps_one_; }  // steps recorded at each count
   std::int64_t steps_with_all() const { return steps_all_; }
   int early_trials() const { return early_; }  // trials started by the watch
+  // With compare_steps: the stretches so far, in order (the last one may be unfinished).
+  const std::vector<Stretch>& stretches() const { return stretches_; }
 
  private:
   enum class Phase { trial_all, trial_one, run };
@@ -53,6 +65,8 @@ class ThreadGovernor {
   int chosen_ = 0;
   std::int64_t steps_one_ = 0, steps_all_ = 0;
   int early_ = 0;
+  std::vector<Stretch> stretches_;
+  bool compare_one_ = false;  // with compare_steps: this stretch runs with one thread
 };
 
 }  // namespace granlab::engine

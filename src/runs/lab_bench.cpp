@@ -1,5 +1,6 @@
 #include "runs/lab_bench.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <omp.h>
 
@@ -13,7 +14,8 @@ namespace granlab::runs {
 
 using namespace granlab::lab;  // the lab's configs, sessions and stages
 
-LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std::int64_t steps) {
+LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std::int64_t steps,
+                             const int compare_steps) {
   if (saved_state_stage(state) != io::stage_names::isotropic)
     throw Error("bench --lab: " + state + " is not an isotropic.state (the benchmark shears a "
                 "sample ready to shear)");
@@ -27,6 +29,13 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   LabSession run(c);
   run.set_simulation(std::move(restored));
   engine::Simulation& sim = run.sim();
+  if (compare_steps > 0) {
+    if (omp_get_max_threads() < 2)
+      throw Error("bench --lab: --compare-threads needs --threads of 2 or more");
+    engine::ThreadGovernor::Settings compare;
+    compare.compare_steps = compare_steps;
+    sim.set_thread_governor(omp_get_max_threads(), compare);
+  }
   LabBenchResult r;
   r.particles = sim.particles().size();
   r.threads = omp_get_max_threads();
@@ -44,7 +53,42 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   r.neighbour_builds = sim.neighbour_builds() - builds0;
   r.candidate_pairs = static_cast<double>(sim.candidate_pairs());
   r.phases = sim.phase_times();
+  if (compare_steps > 0 && governor != nullptr) r.stretches = governor->stretches();
   return r;
+}
+
+ThreadComparison compare_threads(std::span<const engine::ThreadGovernor::Stretch> stretches) {
+  ThreadComparison c;
+  if (stretches.empty()) return c;
+  const std::int64_t whole = stretches.front().steps;  // every stretch but perhaps the last
+  auto complete = [&](std::size_t k) { return k < stretches.size() && stretches[k].steps == whole; };
+  auto per_step = [&](std::size_t k) { return stretches[k].seconds / static_cast<double>(whole); };
+  double one = 0.0, all = 0.0;
+  int n_one = 0, n_all = 0;
+  for (std::size_t k = 0; k < stretches.size(); ++k) {
+    if (!complete(k)) continue;
+    if (stretches[k].threads == 1) {
+      one += per_step(k);
+      ++n_one;
+      if (k > 0 && complete(k + 1) && stretches[k - 1].threads > 1 && stretches[k + 1].threads > 1)
+        c.gains.push_back(per_step(k) / (0.5 * (per_step(k - 1) + per_step(k + 1))));
+    } else {
+      all += per_step(k);
+      ++n_all;
+      c.threads = stretches[k].threads;
+    }
+  }
+  c.one_s_per_step = n_one > 0 ? one / n_one : 0.0;
+  c.all_s_per_step = n_all > 0 ? all / n_all : 0.0;
+  c.pairs = static_cast<int>(c.gains.size());
+  if (c.gains.empty()) return c;
+  std::vector<double> sorted = c.gains;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t h = sorted.size() / 2;
+  c.gain_median = sorted.size() % 2 == 1 ? sorted[h] : 0.5 * (sorted[h - 1] + sorted[h]);
+  c.gain_min = sorted.front();
+  c.gain_max = sorted.back();
+  return c;
 }
 
 }  // namespace granlab::runs

@@ -4,9 +4,12 @@
 // from a saved isotropic state (docs/benchmark.md).
 
 #include <cstdint>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "engine/phase_times.hpp"
+#include "engine/thread_governor.hpp"
 #include "lab/lab_config.hpp"
 
 namespace granlab::runs {
@@ -22,10 +25,29 @@ struct LabBenchResult {
   int threads = 1;                  // the most threads
   std::int64_t steps_with_one = 0;  // of the stretch's steps, run with one thread by the
                                     // thread governor (engine/thread_governor.hpp)
+  // With compare_steps: the stretches alternately at all threads and at one, in order.
+  std::vector<engine::ThreadGovernor::Stretch> stretches;
 };
 
 // Shears `state` (an isotropic.state) for `steps` steps with the test of `cfg` (its shear
-// settings; its final strain is replaced by that of `steps` steps).
-LabBenchResult lab_benchmark(const lab::LabConfig& cfg, const std::string& state, std::int64_t steps);
+// settings; its final strain is replaced by that of `steps` steps). compare_steps > 0 (with
+// more than one OpenMP thread): instead of the thread governor's policy, stretches of this
+// many steps alternately at all threads and at one (ThreadGovernor::Settings::compare_steps).
+LabBenchResult lab_benchmark(const lab::LabConfig& cfg, const std::string& state, std::int64_t steps,
+                             int compare_steps = 0);
+
+// What the threads gave in such a comparison. Only whole stretches count. Each one-thread
+// stretch is set against the mean of the all-thread stretches on either side of it, so that
+// the host's drift over the run (and the sample's own change along a shear) cancels to first
+// order.
+struct ThreadComparison {
+  int threads = 0;               // the all-thread stretches' count
+  int pairs = 0;                 // one-thread stretches with a whole all-thread one each side
+  double one_s_per_step = 0.0;   // mean over the whole one-thread stretches [s]
+  double all_s_per_step = 0.0;   // mean over the whole all-thread stretches [s]
+  std::vector<double> gains;     // per such one-thread stretch: its time / its neighbours' mean
+  double gain_median = 0.0, gain_min = 0.0, gain_max = 0.0;  // of `gains` (0 when none)
+};
+ThreadComparison compare_threads(std::span<const engine::ThreadGovernor::Stretch> stretches);
 
 }  // namespace granlab::runs

@@ -108,6 +108,26 @@ TEST(ThreadGovernor, OneThreadAtMostIsNeverSplit) {
   EXPECT_EQ(g.steps_with_one(), 12345);
 }
 
+TEST(ThreadGovernor, AComparisonAlternatesStretchesAndKeepsTheirTimes) {
+  // compare_steps (bench --lab --compare-threads): no trials, no choice; stretches of 5
+  // steps, all threads first, whatever the times say.
+  ThreadGovernor::Settings s;
+  s.compare_steps = 5;
+  ThreadGovernor g(2, s);
+  const auto [one, all] = drive(g, 23, 1.0, 3.0);  // one thread faster: no matter
+  EXPECT_EQ(one, 10);
+  EXPECT_EQ(all, 13);
+  EXPECT_EQ(g.chosen(), 0);
+  const auto& st = g.stretches();
+  ASSERT_EQ(st.size(), 5u);
+  for (std::size_t k = 0; k < st.size(); ++k) {
+    EXPECT_EQ(st[k].threads, k % 2 == 0 ? 2 : 1) << k;
+    EXPECT_EQ(st[k].steps, k + 1 < st.size() ? 5 : 3) << k;
+    EXPECT_DOUBLE_EQ(st[k].seconds, static_cast<double>(st[k].steps) * (k % 2 == 0 ? 3.0 : 1.0)) << k;
+  }
+  EXPECT_EQ(g.threads(), 2) << "the unfinished fifth stretch is one of all threads";
+}
+
 TEST(ThreadGovernor, TheEngineGivesTheSameBitsWithItOn) {
   parallel_min_items() = 0;
   auto run = [](bool governed) {
@@ -122,6 +142,22 @@ TEST(ThreadGovernor, TheEngineGivesTheSameBitsWithItOn) {
     return testing::snapshot(sim);
   };
   EXPECT_TRUE(testing::identical(run(false), run(true)));
+  // and with the comparison's schedule (a switch every 7 steps)
+  auto compared = [] {
+    omp_set_num_threads(2);
+    testing::Lattice L;
+    L.speed = 5e-5;
+    L.spin = 0.5;
+    auto [ps, box] = testing::make_lattice(L);
+    Simulation sim(std::move(ps), box, testing::lab_config());
+    ThreadGovernor::Settings s;
+    s.compare_steps = 7;
+    sim.set_thread_governor(2, s);
+    sim.step(300);
+    EXPECT_EQ(sim.thread_governor()->steps_with_one(), 147);
+    return testing::snapshot(sim);
+  };
+  EXPECT_TRUE(testing::identical(run(false), compared()));
   parallel_min_items() = 4096;
 }
 
