@@ -168,9 +168,10 @@ class Simulation {
   struct ForceMode {
     bool damped;  // the local damping's terms are computed (else they are all +0)
     bool kick;    // the second half kick
+    bool gravity; // a body force (else g = 0: its force and work, exact zeros, are left out)
   };
   void force_block(std::size_t b, ForceMode mode);
-  template <bool Damped, bool Ledger> void force_block_as(std::size_t b, bool kick);
+  template <bool Damped, bool Ledger, bool Gravity> void force_block_as(std::size_t b, bool kick);
   void book_keeping();  // step.cpp: boundary work, wall response stiffness, ledger dissipation
   void relax_fire();  // fire.cpp
 

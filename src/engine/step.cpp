@@ -187,7 +187,7 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
 
 // The force phase on particles [b kParticleBlock, (b + 1) kParticleBlock) ∩ [0, N), per
 // particle: the contact force and moment summed in the fixed order of sum_contact_forces
-// (+ gravity), the local damping F_d = −α|F| sign(v), M_d = −α|M| sign(ω), and (kick) the
+// (+ gravity, where g ≠ 0), the local damping F_d = −α|F| sign(v), M_d = −α|M| sign(ω), and (kick) the
 // second half kick v += (F + F_d)/m Δt/2, ω += (M + M_d)/I Δt/2. With the ledger, also
 // D_d = −½(F_d⁰ + F_d¹)·Δx − ½(M_d⁰ + M_d¹)·Δθ (Δx = v Δt, Δθ = ω Δt: the half-step velocities
 // that moved the particles) and W_g = m g·Δx, summed into the block's slot: lane by lane over
@@ -196,14 +196,17 @@ inline void Simulation::sum_contact_forces(std::size_t p, Vec3& f, Vec3& m) {
 // the arrays hold only zeros they are neither computed, stored nor added (F + (±0) = F: the
 // same bits, F never being −0).
 void Simulation::force_block(const std::size_t b, const ForceMode mode) {
+  const auto as = [&]<bool Damped, bool Ledger>() {
+    mode.gravity ? force_block_as<Damped, Ledger, true>(b, mode.kick)
+                 : force_block_as<Damped, Ledger, false>(b, mode.kick);
+  };
   if (cfg_.ledger)
-    mode.damped ? force_block_as<true, true>(b, mode.kick) : force_block_as<false, true>(b, mode.kick);
+    mode.damped ? as.template operator()<true, true>() : as.template operator()<false, true>();
   else
-    mode.damped ? force_block_as<true, false>(b, mode.kick)
-                : force_block_as<false, false>(b, mode.kick);
+    mode.damped ? as.template operator()<true, false>() : as.template operator()<false, false>();
 }
 
-template <bool Damped, bool Ledger>
+template <bool Damped, bool Ledger, bool Gravity>
 void Simulation::force_block_as(const std::size_t b, const bool kick) {
   const std::size_t n = P_.size();
   const Vec3 g = cfg_.gravity;
@@ -241,7 +244,7 @@ void Simulation::force_block_as(const std::size_t b, const bool kick) {
       f_total = force + fd;
       m_total = m + md;
     }
-    if constexpr (Ledger) {
+    if constexpr (Ledger && Gravity) {
       const S e = dot(V{S(g.x), S(g.y), S(g.z)} * values_at<S>(mass + p), vp) * S(dt);
       gravity += e;
     }
@@ -258,7 +261,7 @@ void Simulation::force_block_as(const std::size_t b, const bool kick) {
   for (std::size_t p = begin; p < end; ++p) {
     Vec3 f, m;
     sum_contact_forces(p, f, m);
-    force_out[p] = f + g * mass[p];
+    force_out[p] = Gravity ? f + g * mass[p] : f;
     torque_out[p] = m;
   }
   // then the rest of the block kPackWidth particles at a time on packs (W = 1: one by one)
@@ -355,7 +358,8 @@ double Simulation::contacts_and_forces(const double dt_eval, const bool kick) {
   damping_work_.assign(cfg_.ledger ? particle_blocks : 0, DampingWork{});
   // α = 0 with damping terms left from earlier steps: one damped pass (it writes ±0, and the
   // ledger's trapezoid takes the old terms' half); from then on the terms are skipped.
-  const ForceMode mode{cfg_.local_damping != 0.0 || !damping_zero_, kick};
+  const ForceMode mode{cfg_.local_damping != 0.0 || !damping_zero_, kick,
+                       cfg_.gravity.x != 0.0 || cfg_.gravity.y != 0.0 || cfg_.gravity.z != 0.0};
   // Worth sharing among threads (core/parallel.hpp)?
   const bool parallel = npairs >= parallel_min_items() || np >= parallel_min_items();
   const int team = parallel ? std::max(1, omp_get_max_threads()) : 1;

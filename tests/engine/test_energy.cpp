@@ -45,6 +45,28 @@ TEST(Energy, BouncingAssemblyConservesEnergyWithoutDissipation) {
   EXPECT_LT(sim.ledger().balance_error(), 1e-3);
 }
 
+TEST(Energy, TheWorkOfGravityIsWhatAFallingSphereGains) {
+  // One free sphere falling from rest for 2000 steps of Δt = 1e-5 s under g = 9.81 m/s²:
+  // with velocity Verlet under a constant force, each step's W_g = m g·Δx (Δx = the half-step
+  // velocity times Δt) equals its ΔE_k exactly in exact arithmetic; after t = 0.02 s both are
+  // ½ m (g t)² (by hand: v = 0.1962 m/s).
+  SimulationConfig cfg;
+  cfg.dt = 1e-5;
+  cfg.gravity = {0.0, 0.0, -9.81};
+  cfg.local_damping = 0.0;
+  cfg.wall_enabled = {false, false, false, false, false, false};
+  ParticleSet ps;
+  ps.add_particle({0.0, 0.0, 0.0}, 1e-4, 2650.0);
+  const double m = ps.mass[0];
+  Simulation sim(std::move(ps), Box{{-1e-2, -1e-2, -1e-2}, {1e-2, 1e-2, 1e-2}, {}}, cfg);
+  sim.step(2000);
+  const EnergyLedger& e = sim.ledger();
+  const double t = 2000 * cfg.dt, expected = 0.5 * m * (9.81 * t) * (9.81 * t);
+  EXPECT_NEAR(e.W_g, expected, 1e-9 * expected);
+  EXPECT_NEAR(e.E_k() - e.E_k_start, e.W_g, 1e-12 * expected);
+  EXPECT_LT(std::abs(e.balance_error()), 1e-12);
+}
+
 TEST(Energy, BalanceClosesInACompressionWithAllMechanisms) {
   // 216 spheres, friction, rolling and twisting (β = 0.3), dashpots, local damping, wall
   // friction and wall rolling; all six walls move inward. |W − (ΔE_e + D_p + D_d + D_v + ΔE_k)|
