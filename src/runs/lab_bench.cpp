@@ -39,12 +39,13 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   LabBenchResult r;
   r.particles = sim.particles().size();
   r.threads = omp_get_max_threads();
-  // The contacts: their mean over the stretch's start, each of its history rows and its end.
-  double contact_sum = static_cast<double>(sim.contact_count());
-  std::int64_t contact_samples = 1;
+  // The contacts: their mean over the stretch's history rows (the shear stage writes one at
+  // its start, one every output.history_strain_interval and one at its end).
+  double contact_sum = 0.0;
+  std::int64_t rows = 0;
   run.on_row = [&](const std::string&, const SampleState&) {
     contact_sum += static_cast<double>(sim.contact_count());
-    ++contact_samples;
+    ++rows;
   };
   const std::int64_t builds0 = sim.neighbour_builds(), step0 = sim.step_count();
   const engine::ThreadGovernor* governor = sim.thread_governor();
@@ -55,8 +56,8 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   r.loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.steps = sim.step_count() - step0;
   r.steps_with_one = governor ? governor->steps_with_one() - one0 : r.steps;
-  r.mean_contacts = (contact_sum + static_cast<double>(sim.contact_count())) /
-                    static_cast<double>(contact_samples + 1);
+  r.mean_contacts = rows > 0 ? contact_sum / static_cast<double>(rows)
+                             : static_cast<double>(sim.contact_count());
   r.neighbour_builds = sim.neighbour_builds() - builds0;
   r.candidate_pairs = static_cast<double>(sim.candidate_pairs());
   r.phases = sim.phase_times();

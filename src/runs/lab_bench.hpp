@@ -18,8 +18,8 @@ struct LabBenchResult {
   std::size_t particles = 0;
   std::int64_t steps = 0;
   double loop_s = 0.0;              // wall time of the shear stretch [s]
-  double mean_contacts = 0.0;       // sphere–sphere contacts, mean over the start, the history
-                                    // rows and the end
+  double mean_contacts = 0.0;       // sphere–sphere contacts, mean over the history rows (the
+                                    // first at the start, the last at the end)
   double candidate_pairs = 0.0;     // pairs in the neighbour table (within the skin) at the end
   std::int64_t neighbour_builds = 0;
   engine::PhaseTimes phases;        // [s] per phase of the step
