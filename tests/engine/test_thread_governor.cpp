@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+
 #include "assembly.hpp"
 #include "core/parallel.hpp"
 #include "engine/thread_governor.hpp"
@@ -130,20 +132,10 @@ TEST(ThreadGovernor, AComparisonAlternatesStretchesAndKeepsTheirTimes) {
 
 TEST(ThreadGovernor, TheEngineGivesTheSameBitsWithItOn) {
   parallel_min_items() = 0;
-  auto run = [](bool governed) {
-    omp_set_num_threads(2);
-    testing::Lattice L;
-    L.speed = 5e-5;
-    L.spin = 0.5;
-    auto [ps, box] = testing::make_lattice(L);
-    Simulation sim(std::move(ps), box, testing::lab_config());
-    if (governed) sim.set_thread_governor(2);
-    sim.step(300);
-    return testing::snapshot(sim);
-  };
-  EXPECT_TRUE(testing::identical(run(false), run(true)));
-  // and with the comparison's schedule (a switch every 7 steps)
-  auto compared = [] {
+  // 300 steps of a lattice at up to 2 threads: without a governor (compare < 0), with the
+  // governor's policy (compare = 0), or with the comparison's schedule (a switch every
+  // `compare` steps).
+  auto run = [](int compare) {
     omp_set_num_threads(2);
     testing::Lattice L;
     L.speed = 5e-5;
@@ -151,13 +143,17 @@ TEST(ThreadGovernor, TheEngineGivesTheSameBitsWithItOn) {
     auto [ps, box] = testing::make_lattice(L);
     Simulation sim(std::move(ps), box, testing::lab_config());
     ThreadGovernor::Settings s;
-    s.compare_steps = 7;
-    sim.set_thread_governor(2, s);
+    s.compare_steps = std::max(0, compare);
+    if (compare >= 0) sim.set_thread_governor(2, s);
     sim.step(300);
-    EXPECT_EQ(sim.thread_governor()->steps_with_one(), 147);
+    if (compare > 0) {
+      EXPECT_EQ(sim.thread_governor()->steps_with_one(), 147);  // 21 stretches of 7
+    }
     return testing::snapshot(sim);
   };
-  EXPECT_TRUE(testing::identical(run(false), compared()));
+  const auto alone = run(-1);
+  EXPECT_TRUE(testing::identical(alone, run(0)));
+  EXPECT_TRUE(testing::identical(alone, run(7)));
   parallel_min_items() = 4096;
 }
 
