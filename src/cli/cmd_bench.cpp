@@ -73,9 +73,9 @@ void report_core_latency(int threads) {
                          "thread answered)\n");
 }
 
-// The COMPARE line of `bench --lab --compare-threads`: the one-thread and all-thread step
-// times and the gain, and on stderr the gain of each tenth of the stretch (how it changes
-// along a shear).
+// The COMPARE line of `bench --compare-threads` (static or --lab): the one-thread and
+// all-thread step times and the gain, and on stderr the gain of each tenth of the run (how it
+// changes along a shear).
 void print_thread_comparison(const runs::ThreadComparison& c, const BenchOptions& o) {
   std::printf("COMPARE stretch_steps=%d threads=%d pairs=%d one_us_per_step=%.1f "
               "all_us_per_step=%.1f gain_of_means=%.3f gain_median=%.3f gain_min=%.3f "
@@ -85,7 +85,7 @@ void print_thread_comparison(const runs::ThreadComparison& c, const BenchOptions
               c.gain_min, c.gain_max);
   std::fflush(stdout);
   if (c.gains.size() < 10) return;
-  std::fprintf(stderr, "granlab bench --lab: the gain of each tenth of the stretch (its one-thread "
+  std::fprintf(stderr, "granlab bench: the gain of each tenth of the run (its one-thread "
                        "stretches' median):");
   for (int t = 0; t < 10; ++t) {
     const std::size_t a = c.gains.size() * t / 10, b = c.gains.size() * (t + 1) / 10;
@@ -149,8 +149,13 @@ void run_bench(const BenchOptions& o) {
   const std::size_t contacts_start = sim.contact_count();
   const std::int64_t builds_start = sim.neighbour_builds();
 
-  // As in a run: each stretch with one thread or all, whichever is faster now (the same bits).
-  sim.set_thread_governor(o.threads);
+  // As in a run: each stretch with one thread or all, whichever is faster now (the same bits);
+  // or, with --compare-threads, stretches alternately with all threads and with one.
+  if (o.compare_steps > 0 && o.threads < 2)
+    throw Error("bench: --compare-threads needs --threads of 2 or more");
+  engine::ThreadGovernor::Settings governor;
+  governor.compare_steps = o.compare_steps;
+  sim.set_thread_governor(o.threads, governor);
   report_core_latency(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   sim.step(o.steps);
@@ -179,6 +184,8 @@ void run_bench(const BenchOptions& o) {
                "(%lld of the steps with 1)\n",
                static_cast<double>(p.size()) * static_cast<double>(o.steps) / loop_s, per_contact,
                o.threads, with_one);
+  if (o.compare_steps > 0 && g != nullptr)
+    print_thread_comparison(runs::compare_threads(g->stretches()), o);
 }
 
 }  // namespace
@@ -201,9 +208,8 @@ void add_bench_command(CLI::App& app, int& status) {
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
   cmd->add_option("--threads", opts->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   cmd->add_option("--compare-threads", opts->compare_steps,
-                  "with --lab and --threads 2 or more: stretches of this many steps alternately "
-                  "at all threads and at one, and a COMPARE line of what the threads gave")
-      ->needs(lab)
+                  "with --threads 2 or more: stretches of this many steps alternately at all "
+                  "threads and at one, and a COMPARE line of what the threads gave")
       ->check(CLI::Range(1, 100000000));
   cmd->callback([opts, &status] {
     if (opts->packing.empty() && opts->lab_state.empty())

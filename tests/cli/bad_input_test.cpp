@@ -199,8 +199,9 @@ std::vector<Case> cases() {
          write_file(d / "c.toml", tiny());
        },
        "bench --lab {d}/p.state --config {d}/c.toml --steps 10", kInput, "not an isotropic.state"},
-      {"bench --compare-threads without --lab", file("p.txt", kPacking),
-       "bench --packing {d}/p.txt --steps 10 --compare-threads 5", kInput, "--lab"},
+      {"bench --compare-threads on one thread", file("p.txt", kPacking),
+       "bench --packing {d}/p.txt --steps 10 --threads 1 --compare-threads 5", kInput,
+       "--compare-threads needs --threads of 2 or more"},
       {"bench --lab --compare-threads on one thread",
        both(file("c.toml", tiny()), state("i.state")),
        "bench --lab {d}/i.state --config {d}/c.toml --steps 10 --threads 1 --compare-threads 5",
