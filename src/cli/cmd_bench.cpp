@@ -128,6 +128,8 @@ void run_lab_bench(const BenchOptions& o) {
 }
 
 void run_bench(const BenchOptions& o) {
+  if (o.compare_steps > 0 && o.threads < 2)  // before any work
+    throw Error("bench: --compare-threads needs --threads of 2 or more");
   if (!o.lab_state.empty()) return run_lab_bench(o);
   prefer_short_spin(o.threads);
   omp_set_num_threads(o.threads);
@@ -151,8 +153,6 @@ void run_bench(const BenchOptions& o) {
 
   // As in a run: each stretch with one thread or all, whichever is faster now (the same bits);
   // or, with --compare-threads, stretches alternately with all threads and with one.
-  if (o.compare_steps > 0 && o.threads < 2)
-    throw Error("bench: --compare-threads needs --threads of 2 or more");
   engine::ThreadGovernor::Settings governor;
   governor.compare_steps = o.compare_steps;
   sim.set_thread_governor(o.threads, governor);
