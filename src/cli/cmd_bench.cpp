@@ -84,15 +84,10 @@ void print_thread_comparison(const runs::ThreadComparison& c, const BenchOptions
               c.all_s_per_step > 0.0 ? c.one_s_per_step / c.all_s_per_step : 0.0, c.gain_median,
               c.gain_min, c.gain_max);
   std::fflush(stdout);
-  if (c.gains.size() < 10) return;
+  if (c.tenth_medians.empty()) return;
   std::fprintf(stderr, "granlab bench: the gain of each tenth of the run (its one-thread "
                        "stretches' median):");
-  for (int t = 0; t < 10; ++t) {
-    const std::size_t a = c.gains.size() * t / 10, b = c.gains.size() * (t + 1) / 10;
-    std::vector<double> part(c.gains.begin() + a, c.gains.begin() + b);
-    std::nth_element(part.begin(), part.begin() + part.size() / 2, part.end());
-    std::fprintf(stderr, " %.3f", part[part.size() / 2]);
-  }
+  for (const double g : c.tenth_medians) std::fprintf(stderr, " %.3f", g);
   std::fprintf(stderr, "\n");
 }
 

@@ -29,9 +29,7 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   LabSession run(c);
   run.set_simulation(std::move(restored));
   engine::Simulation& sim = run.sim();
-  if (compare_steps > 0) {
-    if (omp_get_max_threads() < 2)
-      throw Error("bench --lab: --compare-threads needs --threads of 2 or more");
+  if (compare_steps > 0) {  // (with one OpenMP thread there is no governor: no stretches)
     engine::ThreadGovernor::Settings compare;
     compare.compare_steps = compare_steps;
     sim.set_thread_governor(omp_get_max_threads(), compare);
@@ -65,6 +63,15 @@ LabBenchResult lab_benchmark(const LabConfig& cfg, const std::string& state, std
   return r;
 }
 
+namespace {
+// The median of `v` (the mean of the middle two for an even count).
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 == 1 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+}  // namespace
+
 ThreadComparison compare_threads(std::span<const engine::ThreadGovernor::Stretch> stretches) {
   ThreadComparison c;
   if (stretches.empty()) return c;
@@ -90,12 +97,13 @@ ThreadComparison compare_threads(std::span<const engine::ThreadGovernor::Stretch
   c.all_s_per_step = n_all > 0 ? all / n_all : 0.0;
   c.pairs = static_cast<int>(c.gains.size());
   if (c.gains.empty()) return c;
-  std::vector<double> sorted = c.gains;
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t h = sorted.size() / 2;
-  c.gain_median = sorted.size() % 2 == 1 ? sorted[h] : 0.5 * (sorted[h - 1] + sorted[h]);
-  c.gain_min = sorted.front();
-  c.gain_max = sorted.back();
+  c.gain_median = median_of(c.gains);
+  c.gain_min = *std::min_element(c.gains.begin(), c.gains.end());
+  c.gain_max = *std::max_element(c.gains.begin(), c.gains.end());
+  if (c.gains.size() >= 10)
+    for (std::size_t t = 0; t < 10; ++t)
+      c.tenth_medians.push_back(median_of({c.gains.begin() + static_cast<std::ptrdiff_t>(c.gains.size() * t / 10),
+                                           c.gains.begin() + static_cast<std::ptrdiff_t>(c.gains.size() * (t + 1) / 10)}));
   return c;
 }
 

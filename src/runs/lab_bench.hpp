@@ -32,8 +32,9 @@ struct LabBenchResult {
 
 // Shears `state` (an isotropic.state) for `steps` steps with the test of `cfg` (its shear
 // settings; its final strain is replaced by that of `steps` steps). compare_steps > 0 (with
-// more than one OpenMP thread): instead of the thread governor's policy, stretches of this
-// many steps alternately at all threads and at one (ThreadGovernor::Settings::compare_steps).
+// more than one OpenMP thread; with one there are no stretches): instead of the thread
+// governor's policy, stretches of this many steps alternately at all threads and at one
+// (ThreadGovernor::Settings::compare_steps).
 LabBenchResult lab_benchmark(const lab::LabConfig& cfg, const std::string& state, std::int64_t steps,
                              int compare_steps = 0);
 
@@ -48,6 +49,8 @@ struct ThreadComparison {
   double all_s_per_step = 0.0;   // mean over the whole all-thread stretches [s]
   std::vector<double> gains;     // per such one-thread stretch: its time / its neighbours' mean
   double gain_median = 0.0, gain_min = 0.0, gain_max = 0.0;  // of `gains` (0 when none)
+  std::vector<double> tenth_medians;  // the median of each tenth of `gains`, in order (when
+                                      // there are 10 or more)
 };
 ThreadComparison compare_threads(std::span<const engine::ThreadGovernor::Stretch> stretches);
 

@@ -26,6 +26,24 @@ TEST(CompareThreads, SetsEachOneThreadStretchAgainstItsNeighbours) {
   EXPECT_DOUBLE_EQ(c.gain_max, 5.5 / 3.25);
   EXPECT_DOUBLE_EQ(c.one_s_per_step, 0.5 * (1.0 + 1.1));  // the whole ones only
   EXPECT_DOUBLE_EQ(c.all_s_per_step, (0.6 + 0.7 + 0.6) / 3.0);
+  EXPECT_TRUE(c.tenth_medians.empty()) << "fewer than 10 gains: no tenths";
+}
+
+TEST(CompareThreads, GivesTheMedianOfEachTenthOfTheGains) {
+  // 20 one-thread stretches of 2 steps, each between two all-thread ones of 1 s a step:
+  // gain k is (k + 1) (k = 0..19), so tenth t holds 2t + 1 and 2t + 2, median 2t + 1.5.
+  std::vector<Stretch> s = {{2, 2, 2.0}};
+  for (int k = 0; k < 20; ++k) {
+    s.push_back({1, 2, 2.0 * (k + 1)});
+    s.push_back({2, 2, 2.0});
+  }
+  const ThreadComparison c = compare_threads(s);
+  ASSERT_EQ(c.pairs, 20);
+  ASSERT_EQ(c.tenth_medians.size(), 10u);
+  for (int t = 0; t < 10; ++t) EXPECT_DOUBLE_EQ(c.tenth_medians[t], 2.0 * t + 1.5) << t;
+  EXPECT_DOUBLE_EQ(c.gain_median, 10.5);
+  EXPECT_DOUBLE_EQ(c.gain_min, 1.0);
+  EXPECT_DOUBLE_EQ(c.gain_max, 20.0);
 }
 
 TEST(CompareThreads, NeedsAWholeNeighbourOnEachSide) {
