@@ -25,7 +25,7 @@ class ThreadGovernor {
     int period_steps = 4000;      // steps of a stretch between two trials
     int watch_steps = 100;        // steps per window watched during a stretch
     double slower_factor = 1.5;   // a window this much slower (median) than the trial: trial again
-    // A measurement instead of the policy above (`granlab bench --lab --compare-threads`):
+    // A measurement instead of the policy above (`granlab bench --compare-threads`):
     // when > 0, no trials; the steps run in stretches of this many, alternately with all
     // threads and with one (all first), and each stretch's wall time is kept (stretches()).
     int compare_steps = 0;

@@ -111,7 +111,7 @@ TEST(ThreadGovernor, OneThreadAtMostIsNeverSplit) {
 }
 
 TEST(ThreadGovernor, AComparisonAlternatesStretchesAndKeepsTheirTimes) {
-  // compare_steps (bench --lab --compare-threads): no trials, no choice; stretches of 5
+  // compare_steps (bench --compare-threads): no trials, no choice; stretches of 5
   // steps, all threads first, whatever the times say.
   ThreadGovernor::Settings s;
   s.compare_steps = 5;
